@@ -1,0 +1,1 @@
+# executive benchmarks (helper for issue 3)
