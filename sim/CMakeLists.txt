@@ -1,1 +1,17 @@
-# filled below
+# mend_sim: the MuJoCo boundary (model loading, servos, ARM action units, error sources,
+# ground truth for scoring).
+add_library(mend_sim
+  arm_kinematics.cc
+  error_sources.cc
+  ground_truth.cc
+  joint_trajectory.cc
+  model_loader.cc
+  mujoco_arm.cc
+  mujoco_errors.cc
+  robot_index.cc
+  selftest.cc
+  servo.cc
+  world.cc
+)
+target_include_directories(mend_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mend_sim PUBLIC mend_core mujoco::mujoco PRIVATE Eigen3::Eigen)

@@ -4,7 +4,7 @@ function(mend_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MEND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}:"
                        PROPERTIES ENVIRONMENT "MEND_DATA_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 

@@ -13,8 +13,8 @@ namespace mend::core {
 // ground truth.
 struct LocateResult {
   Completion completion = Completion::kCompleted;  // kNotFound when the object is not seen
-  Vec3 location{0, 0, 0};         // centre of the object, robot coordinates (m)
-  Vec3 orientation{1, 0, 0};      // unit axis of the longest horizontal dimension
+  Vec3 location{0, 0, 0};                          // centre of the object, robot coordinates (m)
+  Vec3 orientation{1, 0, 0};                       // unit axis of the longest horizontal dimension
   Vec3 grasp_direction{0, 1, 0};  // unit horizontal axis to close the fingers along
   double width = 0;               // extent along the grasp direction (m)
   double height = 0;              // vertical extent (m)

@@ -1,1 +1,5 @@
-# tests for sim/
+mend_add_test(sim_model_loader_test SOURCES model_loader_test.cc LIBS mend_sim)
+mend_add_test(sim_arm_kinematics_test SOURCES arm_kinematics_test.cc LIBS mend_sim)
+mend_add_test(sim_mujoco_arm_test SOURCES mujoco_arm_test.cc LIBS mend_sim)
+mend_add_test(sim_error_sources_test SOURCES error_sources_test.cc LIBS mend_sim)
+mend_add_test(sim_selftest_test SOURCES selftest_test.cc LIBS mend_sim)

@@ -1,0 +1,23 @@
+<!-- Flat ground, light and the overview camera shared by every scene. -->
+<mujoco model="terrain">
+  <asset>
+    <texture name="ground_tex" type="2d" builtin="checker" rgb1="0.62 0.52 0.42"
+             rgb2="0.58 0.48 0.38" width="256" height="256"/>
+    <material name="ground_mat" texture="ground_tex" texrepeat="8 8" reflectance="0"/>
+  </asset>
+  <default>
+    <!-- everything that is not the robot: collides with everything -->
+    <default class="world">
+      <geom contype="1" conaffinity="3" condim="4" friction="1 0.005 0.0001" solref="0.005 1"/>
+    </default>
+  </default>
+  <worldbody>
+    <light name="sun" pos="0.5 -0.5 3" dir="-0.1 0.2 -1" directional="true" diffuse="0.8 0.8 0.8"
+           specular="0.1 0.1 0.1" castshadow="true"/>
+    <light name="fill" pos="-1 1 2.5" dir="0.4 -0.3 -1" directional="true"
+           diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <geom name="ground" class="world" type="plane" size="4 4 0.1" material="ground_mat"/>
+    <camera name="overview" pos="1.6 -1.2 1.2" xyaxes="0.737 0.676 0 -0.354 0.386 0.852"
+            fovy="50"/>
+  </worldbody>
+</mujoco>
