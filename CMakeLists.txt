@@ -16,6 +16,10 @@ option(MEND_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MEND_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 warns falsely on `"literal" + std::string` at -O2/-O3 (GCC bug 105329)
+  add_compile_options(-Wno-restrict)
+endif()
 
 include(cmake/Dependencies.cmake)
 

@@ -1,1 +1,13 @@
-#
+# the mend command-line program
+add_library(mend_cli
+  cmd_selftest.cc
+  data_dir.cc
+)
+target_include_directories(mend_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mend_cli PUBLIC mend_sim mend_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(mend_cli PRIVATE MEND_SOURCE_DATA_DIR="${MEND_SOURCE_DATA_DIR}")
+
+add_executable(mend main.cc)
+target_link_libraries(mend PRIVATE mend_cli)
+target_compile_definitions(mend PRIVATE MEND_VERSION="${PROJECT_VERSION}")
+install(TARGETS mend RUNTIME DESTINATION bin)

@@ -1,0 +1,38 @@
+// Runs the built mend binary and captures its exit code and output, for CLI tests.
+#ifndef MEND_TESTS_TOOLS_CLI_RUNNER_H_
+#define MEND_TESTS_TOOLS_CLI_RUNNER_H_
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace mend::tools::testing {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `mend ARGS` through the shell from directory `cwd`; with `search_data_dir`, without
+// MEND_DATA_DIR (which CTest sets), so the binary must find its files itself.
+inline CliResult RunMend(const std::string& args, const std::string& cwd = "/tmp",
+                         bool search_data_dir = false) {
+  std::string command = "cd '" + cwd + "' && " + (search_data_dir ? "env -u MEND_DATA_DIR " : "") +
+                        "'" MEND_BINARY "' " + args + " 2>&1";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
+  int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace mend::tools::testing
+
+#endif  // MEND_TESTS_TOOLS_CLI_RUNNER_H_

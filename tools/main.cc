@@ -1,0 +1,55 @@
+// mend: MEND (Srinivas 1977) error recovery on a MuJoCo model of the JPL breadboard robot.
+#include <mujoco/mujoco.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "sim/model_loader.h"
+#include "sim/mujoco_errors.h"
+#include "tools/cmd_selftest.h"
+#include "tools/data_dir.h"
+#include "tools/global_options.h"
+
+namespace {
+
+std::string VersionText() {
+  int mujoco = mj_version();
+  return std::string("mend ") + MEND_VERSION + " (MuJoCo " + std::to_string(mujoco / 100) + "." +
+         std::to_string(mujoco / 10 % 10) + "." + std::to_string(mujoco % 10) + ")";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mend::sim::InstallMujocoHandlers();
+  using namespace mend::tools;
+  CLI::App app{
+      "mend: a physics testbed for MEND, the robot error-recovery system of S. Srinivas'\n"
+      "1977 Caltech thesis, on a MuJoCo model of the JPL breadboard robot.\n\n"
+      "Exit codes: 0 done (task achieved), 1 internal error, 2 bad input, 3 task not achieved.",
+      "mend"};
+  app.set_version_flag("--version", VersionText());
+  app.require_subcommand(1);
+  GlobalOptions global;
+  app.add_option("--data-dir", global.data_dir,
+                 "Directory holding mjcf/ and core/knowledge/ (default: $MEND_DATA_DIR, the "
+                 "install location, or the source tree mend was built from)");
+  int exit_code = kExitOk;
+  AddSelftestCommand(&app, &global, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << "mend: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const mend::sim::ModelError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "mend: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return exit_code;
+}
