@@ -1,1 +1,4 @@
+# Google Benchmark programs; run them from the build tree, e.g.
+#   build/bench/sim/bench_sim --benchmark_format=json
 add_subdirectory(core)
+add_subdirectory(sim)
