@@ -1,1 +1,1 @@
-# tests for render/
+mend_add_test(render_camera_renderer_test SOURCES camera_renderer_test.cc LIBS mend_render mend_sim)

@@ -1,0 +1,122 @@
+#include "render/gl_context.h"
+
+#include <GL/gl.h>
+
+#include <vector>
+
+#if defined(MEND_GL_OSMESA)
+#include <GL/osmesa.h>
+#elif defined(MEND_GL_EGL)
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#else
+#error "define MEND_GL_OSMESA or MEND_GL_EGL (CMake option MEND_GL_BACKEND)"
+#endif
+
+namespace mend::render {
+
+#if defined(MEND_GL_OSMESA)
+
+const char* CompiledGlBackend() {
+  return "OSMesa";
+}
+
+struct GlContext::Impl {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer;  // the default framebuffer; mujoco renders off-screen
+};
+
+GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (impl_->context == nullptr) throw RenderError("OSMesa: cannot create a GL context");
+  constexpr int kSize = 16;
+  impl_->buffer.resize(kSize * kSize * 4);
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, kSize, kSize)) {
+    OSMesaDestroyContext(impl_->context);
+    throw RenderError("OSMesa: cannot make the GL context current");
+  }
+}
+
+GlContext::~GlContext() {
+  OSMesaDestroyContext(impl_->context);
+}
+
+#elif defined(MEND_GL_EGL)
+
+const char* CompiledGlBackend() {
+  return "EGL";
+}
+
+struct GlContext::Impl {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+};
+
+namespace {
+
+std::string EglError(const char* what) {
+  return std::string("EGL: ") + what + " (error 0x" + [] {
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "%x", eglGetError());
+    return std::string(hex);
+  }() + ")";
+}
+
+}  // namespace
+
+GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+  // a plain eglGetDisplay fails without a display (0x3001): ask for Mesa's surfaceless one
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (get_platform_display == nullptr) throw RenderError("EGL: no eglGetPlatformDisplayEXT");
+  impl_->display =
+      get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (impl_->display == EGL_NO_DISPLAY) throw RenderError(EglError("no surfaceless display"));
+  if (!eglInitialize(impl_->display, nullptr, nullptr))
+    throw RenderError(EglError("eglInitialize"));
+  const EGLint attributes[] = {EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT,
+                               EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
+                               EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_ALPHA_SIZE,
+                               8,
+                               EGL_DEPTH_SIZE,
+                               24,
+                               EGL_STENCIL_SIZE,
+                               8,
+                               EGL_NONE};
+  EGLConfig config;
+  EGLint count = 0;
+  if (!eglChooseConfig(impl_->display, attributes, &config, 1, &count) || count < 1) {
+    eglTerminate(impl_->display);
+    throw RenderError(EglError("no RGBA8/depth24 OpenGL config"));
+  }
+  eglBindAPI(EGL_OPENGL_API);
+  impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, nullptr);
+  if (impl_->context == EGL_NO_CONTEXT ||
+      !eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context)) {
+    eglTerminate(impl_->display);
+    throw RenderError(EglError("cannot create or make current a surfaceless context"));
+  }
+}
+
+GlContext::~GlContext() {
+  eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(impl_->display, impl_->context);
+  eglTerminate(impl_->display);
+}
+
+#endif
+
+std::string GlContext::renderer() const {
+  const GLubyte* name = glGetString(GL_RENDERER);
+  return name ? reinterpret_cast<const char*>(name) : "unknown";
+}
+
+}  // namespace mend::render
