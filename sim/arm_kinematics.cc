@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/site_frame.h"
+
 namespace mend::sim {
 namespace {
 
@@ -64,13 +66,7 @@ void ArmKinematics::SetJoints(const ArmJoints& q) {
 
 core::HandFrame ArmKinematics::Forward(const ArmJoints& q) {
   SetJoints(q);
-  const double* p = data_->site_xpos + 3 * index_.grasp_site;
-  const double* r = data_->site_xmat + 9 * index_.grasp_site;  // row-major
-  core::HandFrame frame;
-  frame.position = {p[0], p[1], p[2]};
-  frame.approach = {r[0], r[3], r[6]};
-  frame.sliding = {r[1], r[4], r[7]};
-  return frame;
+  return SiteFrame(data_, index_.grasp_site);
 }
 
 IkResult ArmKinematics::Solve(const core::HandFrame& target, ArmJoints q,
