@@ -47,7 +47,8 @@ fs::path FindDataDir(const std::string& flag) {
 fs::path ResolveDataFile(const fs::path& data_dir, const std::string& file) {
   fs::path path(file);
   std::error_code ec;
-  if (path.is_absolute() || fs::exists(path, ec)) return path;
+  if (path.is_absolute()) return path;
+  if (fs::exists(path, ec)) return fs::absolute(path);
   return data_dir / path;
 }
 
