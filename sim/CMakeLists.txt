@@ -9,6 +9,7 @@ add_library(mend_sim
   mujoco_arm.cc
   mujoco_errors.cc
   robot_index.cc
+  scene_stations.cc
   selftest.cc
   servo.cc
   world.cc

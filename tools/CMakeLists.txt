@@ -1,5 +1,6 @@
 # the mend command-line program
 add_library(mend_cli
+  cmd_check.cc
   cmd_selftest.cc
   data_dir.cc
 )

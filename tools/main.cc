@@ -6,6 +6,7 @@
 
 #include "sim/model_loader.h"
 #include "sim/mujoco_errors.h"
+#include "tools/cmd_check.h"
 #include "tools/cmd_selftest.h"
 #include "tools/data_dir.h"
 #include "tools/global_options.h"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
                  "install location, or the source tree mend was built from)");
   int exit_code = kExitOk;
   AddSelftestCommand(&app, &global, &exit_code);
+  AddCheckCommand(&app, &global, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,32 @@
+// The numbers the JPL action routines use to judge belief and to compute frames. One struct,
+// passed to the action library, so a campaign config can set them and a record can name them.
+#ifndef MEND_CORE_ACTIONS_ACTION_TUNING_H_
+#define MEND_CORE_ACTIONS_ACTION_TUNING_H_
+
+namespace mend::core {
+
+struct ActionTuning {
+  // OPEN-HAND: the finger separation is within this of the maximum (m) (thesis 4.4).
+  double open_tolerance = 0.003;
+  // A touch sensor reading above this is "activated" (N).
+  double touch_threshold = 0.2;
+  // Fingers this close together have closed on nothing (m).
+  double closed_separation = 0.004;
+  // WITHIN-GRASP position check (3.3): hand to grasp point across the sliding vector and
+  // vertically (m); along the sliding vector the fingers' free play is the limit.
+  double within_grasp_tolerance = 0.02;
+  // The grasp point is at least this above the object's support level (m).
+  double grasp_above_support = 0.012;
+  // APPROACH: the hand this far above the object's top (m) (3.4.1 1c).
+  double approach_height = 0.08;
+  // HAND-AT-APPROACH-POINT and the IN-CONTACT station check: within this (m).
+  double at_point_tolerance = 0.02;
+  // TRANSPORT carries the object this far above the station top and its own height (m).
+  double transport_clearance = 0.06;
+  // TRANSPORT aims the object's bottom this far above the station top: a gentle bump (m).
+  double place_clearance = 0.002;
+};
+
+}  // namespace mend::core
+
+#endif  // MEND_CORE_ACTIONS_ACTION_TUNING_H_

@@ -1,0 +1,55 @@
+// GRASP(object) (thesis 3.4.1 2a): close until touch and keep squeezing for a firm grip.
+#include "core/actions/belief_checks.h"
+#include "core/actions/jpl_actions.h"
+
+namespace mend::core {
+namespace {
+
+class Grasp : public ActionRoutines {
+ public:
+  explicit Grasp(const ActionTuning& tuning)
+      : ActionRoutines("GRASP", {ParamKind::kObject}, tuning) {}
+
+  Interpretation Interpret(const ActionCall& /*call*/, const WorldModel& /*world*/) const override {
+    return {{Primitive::Grasp()}, std::nullopt};
+  }
+
+  // FINISH-UP: with a touch and the fingers not fully closed, the object is IN-HAND:
+  // ABSTRACT-LOCATION and GRASP-STATE together, GRASP-HEIGHT from the hand; the measured
+  // finger separation is the object's width, and it has now proved GRASPABLE. Fingers that
+  // close on nothing are a failed postcondition.
+  FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& /*replies*/,
+                          WorldModel* world) const override {
+    const std::string& object = Arg(call, 0);
+    const HandDescriptor& hand = world->hand();
+    if (!TouchActive(hand, tuning()) || hand.finger_separation < tuning().closed_separation) {
+      return FinishUpResult::Failed("IN-HAND(" + object + ")",
+                                    "the fingers closed on nothing: no touch");
+    }
+    world->SetAbstractLocation(object, AbstractLocation::InHand());
+    world->SetGraspHeight(hand.frame.position[2]);
+    ObjectDescriptor& descriptor = world->Object(object);
+    descriptor.width = hand.finger_separation;
+    descriptor.known_graspable = true;
+    return FinishUpResult::Ok();
+  }
+
+ protected:
+  // INITIATE (3.3, 3.4.1 2a): WITHIN-GRASP by position, true only with touch; GRASPABLE as
+  // far as the width estimate tells. Both usually end UNVERIFIED (3.5's NODE-C marks).
+  Judgement CheckCondition(const Condition& condition, const ActionCall& call,
+                           const WorldModel& world) const override {
+    if (condition.what.name == "WITHIN-GRASP")
+      return JudgeWithinGrasp(world, Arg(call, 0), tuning());
+    if (condition.what.name == "GRASPABLE") return JudgeGraspable(world, Arg(call, 0));
+    return ActionRoutines::CheckCondition(condition, call, world);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ActionRoutines> MakeGrasp(const ActionTuning& tuning) {
+  return std::make_unique<Grasp>(tuning);
+}
+
+}  // namespace mend::core

@@ -1,0 +1,35 @@
+// Hand frames computed from descriptors: where to grasp an object, the approach point above
+// it, and where to put the hand so a held object bumps gently onto a station (thesis 3.4.1).
+#ifndef MEND_CORE_ACTIONS_GRASP_GEOMETRY_H_
+#define MEND_CORE_ACTIONS_GRASP_GEOMETRY_H_
+
+#include "core/actions/action_tuning.h"
+#include "core/operative/hand_frame.h"
+#include "core/world/descriptors.h"
+
+namespace mend::core {
+
+// `v` projected on the horizontal plane and normalised; `fallback` when that is near zero.
+Vec3 HorizontalUnit(const Vec3& v, const Vec3& fallback);
+
+// MOVE-HAND-TO-GRASP's frame: at the object's location, its height clipped to at least the
+// support level plus tuning.grasp_above_support; approach straight down (0, 0, -1); sliding
+// along the grasp direction the vision system suggests (3.4.1 1a).
+HandFrame GraspFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
+
+// APPROACH's frame: the grasp frame raised to tuning.approach_height above the object's top.
+HandFrame ApproachFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
+
+// TRANSPORT's final frame: above the station's centre at the height that puts the held
+// object's bottom tuning.place_clearance above the station top, from GRASP-HEIGHT and the
+// object's support level when it was grasped (3.3.1, 3.4.1 1d); the hand keeps `hand`'s
+// orientation.
+HandFrame PlaceFrame(const StationDescriptor& station, const HandDescriptor& hand,
+                     const ObjectDescriptor& object, const ActionTuning& tuning);
+
+// `from` with its position's z replaced by `z`.
+HandFrame AtHeight(const HandFrame& from, double z);
+
+}  // namespace mend::core
+
+#endif  // MEND_CORE_ACTIONS_GRASP_GEOMETRY_H_

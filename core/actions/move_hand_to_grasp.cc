@@ -1,0 +1,63 @@
+// MOVE-HAND-TO-GRASP(object) (thesis 3.4.1 1a): position the hand so the fingers surround the
+// object; a specialisation of MOVETO whose purpose is known, so failures can be explained.
+#include "core/actions/belief_checks.h"
+#include "core/actions/grasp_geometry.h"
+#include "core/actions/jpl_actions.h"
+
+namespace mend::core {
+namespace {
+
+class MoveHandToGrasp : public ActionRoutines {
+ public:
+  explicit MoveHandToGrasp(const ActionTuning& tuning)
+      : ActionRoutines("MOVE-HAND-TO-GRASP", {ParamKind::kObject}, tuning) {}
+
+  // INTERPRET: the grasp frame from the object descriptor (position at the object, height
+  // clipped above the support level; approach straight down; sliding along the grasp
+  // direction the EYE suggested). Unless the hand is already there, it goes first to the
+  // approach point above the object, a via frame (3.3.4) so it descends onto the object
+  // rather than sweeping into it.
+  Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
+    const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
+    if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
+    Interpretation result;
+    const HandFrame via = ApproachFrame(*object, tuning());
+    if (Norm(world.hand().frame.position - via.position) > tuning().at_point_tolerance) {
+      result.primitives.push_back(Primitive::MoveTo(via));
+    }
+    result.primitives.push_back(Primitive::MoveTo(GraspFrame(*object, tuning())));
+    return result;
+  }
+
+  // FINISH-UP: the fingers must surround the object without touching it; a touch means the
+  // hand came down on it (the outcomes of Fig 5.2).
+  FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& /*replies*/,
+                          WorldModel* world) const override {
+    if (TouchActive(world->hand(), tuning())) {
+      return FinishUpResult::Failed("WITHIN-GRASP(" + Arg(call, 0) + ")",
+                                    "a touch sensor is activated after the move");
+    }
+    return FinishUpResult::Ok();
+  }
+
+ protected:
+  // INITIATE (3.4.1 1a): "check that the hand is empty, that the fingers are open, and that
+  // the object is graspable"; and that its LOCATION is known.
+  Judgement CheckCondition(const Condition& condition, const ActionCall& call,
+                           const WorldModel& world) const override {
+    const std::string& name = condition.what.name;
+    if (name == "EMPTY-HAND") return JudgeEmptyHand(world, tuning());
+    if (name == "OPEN-HAND") return JudgeOpenHand(world, tuning());
+    if (name == "GRASPABLE") return JudgeGraspable(world, Arg(call, 0));
+    if (name == "LOCATION") return JudgeLocationKnown(world, Arg(call, 0));
+    return ActionRoutines::CheckCondition(condition, call, world);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ActionRoutines> MakeMoveHandToGrasp(const ActionTuning& tuning) {
+  return std::make_unique<MoveHandToGrasp>(tuning);
+}
+
+}  // namespace mend::core

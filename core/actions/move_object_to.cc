@@ -1,0 +1,45 @@
+// MOVE-OBJECT-TO(object, frame) (thesis 3.4.1 1e): MOVETO with the object in the hand.
+#include "core/actions/belief_checks.h"
+#include "core/actions/jpl_actions.h"
+
+namespace mend::core {
+namespace {
+
+class MoveObjectTo : public ActionRoutines {
+ public:
+  explicit MoveObjectTo(const ActionTuning& tuning)
+      : ActionRoutines("MOVE-OBJECT-TO", {ParamKind::kObject, ParamKind::kFrame}, tuning) {}
+
+  Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
+    const FrameDescriptor* frame = world.FindFrame(Arg(call, 1));
+    if (frame == nullptr) return {{}, "no frame " + Arg(call, 1)};
+    return {{Primitive::MoveTo(frame->frame)}, std::nullopt};
+  }
+
+  // FINISH-UP: the object must still be felt; having carried it shows it is MOVABLE.
+  FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& /*replies*/,
+                          WorldModel* world) const override {
+    const std::string& object = Arg(call, 0);
+    if (!TouchActive(world->hand(), tuning())) {
+      return FinishUpResult::Failed("IN-HAND(" + object + ")",
+                                    "the touch sensors released during the move");
+    }
+    world->Object(object).known_movable = true;
+    return FinishUpResult::Ok();
+  }
+
+ protected:
+  Judgement CheckCondition(const Condition& condition, const ActionCall& call,
+                           const WorldModel& world) const override {
+    if (condition.what.name == "IN-HAND") return JudgeInHand(world, Arg(call, 0), tuning());
+    return ActionRoutines::CheckCondition(condition, call, world);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ActionRoutines> MakeMoveObjectTo(const ActionTuning& tuning) {
+  return std::make_unique<MoveObjectTo>(tuning);
+}
+
+}  // namespace mend::core

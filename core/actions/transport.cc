@@ -1,0 +1,74 @@
+// TRANSPORT(object, station) (thesis 3.4.1 1d): carry the grasped object to the station until
+// it gently bumps onto it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/actions/belief_checks.h"
+#include "core/actions/grasp_geometry.h"
+#include "core/actions/jpl_actions.h"
+
+namespace mend::core {
+namespace {
+
+class Transport : public ActionRoutines {
+ public:
+  explicit Transport(const ActionTuning& tuning)
+      : ActionRoutines("TRANSPORT", {ParamKind::kObject, ParamKind::kStation}, tuning) {}
+
+  // INTERPRET: lift, carry over the station, lower to the placing frame computed from
+  // GRASP-HEIGHT, so the object's bottom ends just above the station top.
+  Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
+    const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
+    const StationDescriptor* station = world.FindStation(Arg(call, 1));
+    if (object == nullptr || station == nullptr) return {{}, "unknown object or station"};
+    const HandFrame& hand = world.hand().frame;
+    const HandFrame place = PlaceFrame(*station, world.hand(), *object, tuning());
+    const double carry =
+        std::max(hand.position[2], place.position[2]) + tuning().transport_clearance;
+    return {{Primitive::MoveTo(AtHeight(hand, carry)), Primitive::MoveTo(AtHeight(place, carry)),
+             Primitive::MoveTo(place)},
+            std::nullopt};
+  }
+
+  // FINISH-UP: the object still felt, and the placement within STATION-TOLERANCE-LIMIT.
+  FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& /*replies*/,
+                          WorldModel* world) const override {
+    const std::string& object = Arg(call, 0);
+    const StationDescriptor& station = *world->FindStation(Arg(call, 1));
+    if (!TouchActive(world->hand(), tuning())) {
+      return FinishUpResult::Failed("IN-HAND(" + object + ")", "no touch after the transport");
+    }
+    const Vec3 error = world->hand().frame.position - station.location;
+    const double horizontal = std::hypot(error[0], error[1]);
+    if (horizontal > station.tolerance_limit) {
+      char detail[128];
+      std::snprintf(detail, sizeof detail,
+                    "placement off by %.1f mm, STATION-TOLERANCE-LIMIT %.1f mm", horizontal * 1e3,
+                    station.tolerance_limit * 1e3);
+      return FinishUpResult::Failed("IN-CONTACT(" + object + ", " + station.name + ")", detail);
+    }
+    world->Object(object).known_movable = true;
+    return FinishUpResult::Ok();
+  }
+
+ protected:
+  // INITIATE: the object is in the hand, the station unoccupied; MOVABLE is verified only by
+  // having carried the object before.
+  Judgement CheckCondition(const Condition& condition, const ActionCall& call,
+                           const WorldModel& world) const override {
+    const std::string& name = condition.what.name;
+    if (name == "IN-HAND") return JudgeInHand(world, Arg(call, 0), tuning());
+    if (name == "NOT-AT") return JudgeStationFree(world, Arg(call, 1));
+    if (name == "MOVABLE") return JudgeMovable(world, Arg(call, 0));
+    return ActionRoutines::CheckCondition(condition, call, world);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ActionRoutines> MakeTransport(const ActionTuning& tuning) {
+  return std::make_unique<Transport>(tuning);
+}
+
+}  // namespace mend::core
