@@ -2,3 +2,4 @@
 #   build/bench/sim/bench_sim --benchmark_format=json
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(render)

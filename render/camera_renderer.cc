@@ -17,14 +17,25 @@ struct CameraRenderer::Impl {
   mjrContext context;
 };
 
-CameraRenderer::CameraRenderer(const mjModel* model) : impl_(std::make_unique<Impl>()) {
+CameraRenderer::CameraRenderer(const mjModel* model, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>()), options_(options) {
   impl_->model = model;
   mjv_defaultScene(&impl_->scene);
   mjv_defaultCamera(&impl_->camera);
   mjv_defaultOption(&impl_->option);
   mjr_defaultContext(&impl_->context);
+  // sensors are not scenery: the rangefinder's ray would show in the images
+  impl_->option.flags[mjVIS_RANGEFINDER] = 0;
   mjv_makeScene(model, &impl_->scene, 2000);
-  mjr_makeContext(model, &impl_->context, mjFONTSCALE_100);
+  if (options.multisamples >= 0 && options.multisamples != model->vis.quality.offsamples) {
+    // the sample count is fixed when the off-screen buffer is made (no resize in 2.2.2)
+    mjModel* copy = mj_copyModel(nullptr, model);
+    copy->vis.quality.offsamples = options.multisamples;
+    mjr_makeContext(copy, &impl_->context, mjFONTSCALE_100);
+    mj_deleteModel(copy);
+  } else {
+    mjr_makeContext(model, &impl_->context, mjFONTSCALE_100);
+  }
   if (impl_->context.offWidth == 0) {
     mjv_freeScene(&impl_->scene);
     mjr_freeContext(&impl_->context);
@@ -32,6 +43,7 @@ CameraRenderer::CameraRenderer(const mjModel* model) : impl_(std::make_unique<Im
   }
   // with OSMesa the current buffer starts as the window buffer (platform.md)
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
+  set_shadows(options.shadows);
 }
 
 CameraRenderer::~CameraRenderer() {
@@ -39,27 +51,23 @@ CameraRenderer::~CameraRenderer() {
   mjr_freeContext(&impl_->context);
 }
 
-CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int height) {
-  if (width > impl_->context.offWidth || height > impl_->context.offHeight) {
-    throw RenderError("image " + std::to_string(width) + "x" + std::to_string(height) +
-                      " exceeds the off-screen buffer " + std::to_string(impl_->context.offWidth) +
-                      "x" + std::to_string(impl_->context.offHeight) +
-                      " (raise <visual><global offwidth offheight>)");
-  }
-  const mjModel* m = impl_->model;
-  impl_->camera.type = mjCAMERA_FIXED;
-  impl_->camera.fixedcamid = camera;
-  mjv_updateScene(m, data, &impl_->option, nullptr, &impl_->camera, mjCAT_ALL, &impl_->scene);
-  mjrRect viewport{0, 0, width, height};
-  mjr_render(viewport, &impl_->scene, &impl_->context);
+const mjModel* CameraRenderer::model() const {
+  return impl_->model;
+}
 
+void CameraRenderer::set_shadows(bool on) {
+  options_.shadows = on;
+  impl_->scene.flags[mjRND_SHADOW] = on ? 1 : 0;
+}
+
+namespace {
+
+// Rows bottom-up to top-down, and the [0,1] depth buffer to metres along the optical axis.
+CameraImage ConvertPixels(const mjModel* m, int width, int height,
+                          const std::vector<unsigned char>& rgb, const std::vector<float>& depth) {
   CameraImage image;
   image.width = width;
   image.height = height;
-  std::vector<unsigned char> rgb(width * height * 3);
-  std::vector<float> depth(width * height);
-  mjr_readPixels(rgb.data(), depth.data(), viewport, &impl_->context);
-  // mjr_readPixels gives rows bottom-up; depth is the [0,1] buffer value
   const double extent = m->stat.extent;
   const double znear = m->vis.map.znear * extent, zfar = m->vis.map.zfar * extent;
   image.rgb.resize(rgb.size());
@@ -74,6 +82,40 @@ CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int heig
     }
   }
   return image;
+}
+
+}  // namespace
+
+CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int height,
+                                   const CameraPose* pose) {
+  if (width > impl_->context.offWidth || height > impl_->context.offHeight) {
+    throw RenderError("image " + std::to_string(width) + "x" + std::to_string(height) +
+                      " exceeds the off-screen buffer " + std::to_string(impl_->context.offWidth) +
+                      "x" + std::to_string(impl_->context.offHeight) +
+                      " (raise <visual><global offwidth offheight>)");
+  }
+  const mjModel* m = impl_->model;
+  impl_->camera.type = mjCAMERA_FIXED;
+  impl_->camera.fixedcamid = camera;
+  // a pose override: the scene reads the camera from mjData; put it back afterwards
+  CameraPose saved;
+  if (pose != nullptr) {
+    saved = CameraPoseOf(data, camera);
+    std::copy_n(pose->position.begin(), 3, data->cam_xpos + 3 * camera);
+    std::copy_n(pose->xmat.begin(), 9, data->cam_xmat + 9 * camera);
+  }
+  mjv_updateScene(m, data, &impl_->option, nullptr, &impl_->camera, mjCAT_ALL, &impl_->scene);
+  if (pose != nullptr) {
+    std::copy_n(saved.position.begin(), 3, data->cam_xpos + 3 * camera);
+    std::copy_n(saved.xmat.begin(), 9, data->cam_xmat + 9 * camera);
+  }
+  mjrRect viewport{0, 0, width, height};
+  mjr_render(viewport, &impl_->scene, &impl_->context);
+
+  std::vector<unsigned char> rgb(width * height * 3);
+  std::vector<float> depth(width * height);
+  mjr_readPixels(rgb.data(), depth.data(), viewport, &impl_->context);
+  return ConvertPixels(m, width, height, rgb, depth);
 }
 
 }  // namespace mend::render

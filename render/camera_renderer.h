@@ -5,6 +5,8 @@
 #include <memory>
 #include <vector>
 
+#include "render/camera_model.h"
+
 struct mjModel_;
 typedef struct mjModel_ mjModel;
 struct mjData_;
@@ -19,23 +21,41 @@ struct CameraImage {
   std::vector<float> depth;        // metres along the optical axis, row 0 at the top
 };
 
+// How images are rendered. Both settings cost speed; anti-aliasing also blurs depth at
+// edges by up to 7 mm (platform.md), so the EYE keeps it off.
+struct RenderOptions {
+  bool shadows = false;   // the lights' shadow maps (about 3x slower per image)
+  int multisamples = -1;  // MSAA samples of the off-screen buffer; -1: the model's offsamples
+};
+
 // Owns mujoco's scene and render context for one model. Needs a current GlContext on the
-// calling thread. The largest image is the model's <visual><global offwidth/offheight>.
+// calling thread, and is used on that thread only. The largest image is the model's
+// <visual><global offwidth/offheight>.
 class CameraRenderer {
  public:
   // Throws RenderError when the GL context cannot hold mujoco's render context.
-  explicit CameraRenderer(const mjModel* model);
+  explicit CameraRenderer(const mjModel* model, const RenderOptions& options = {});
   ~CameraRenderer();
   CameraRenderer(const CameraRenderer&) = delete;
   CameraRenderer& operator=(const CameraRenderer&) = delete;
 
-  // Renders camera `camera` (id) of the current state of `data` at width x height.
-  // Throws RenderError if the size exceeds the off-screen buffer.
-  CameraImage Render(mjData* data, int camera, int width, int height);
+  // Renders camera `camera` (id) of the current state of `data` at width x height. With
+  // `pose`, the camera is placed there instead of where the model puts it (a camera whose
+  // true pose differs from its calibration). Throws RenderError if the size exceeds the
+  // off-screen buffer.
+  CameraImage Render(mjData* data, int camera, int width, int height,
+                     const CameraPose* pose = nullptr);
+
+  // Turns the shadows on or off for the following renders.
+  void set_shadows(bool on);
+
+  const RenderOptions& options() const { return options_; }
+  const mjModel* model() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  RenderOptions options_;
 };
 
 }  // namespace mend::render

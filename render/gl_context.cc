@@ -114,6 +114,24 @@ GlContext::~GlContext() {
 
 #endif
 
+namespace {
+
+bool AnyContextCurrent() {
+#if defined(MEND_GL_OSMESA)
+  return OSMesaGetCurrentContext() != nullptr;
+#else
+  return eglGetCurrentContext() != EGL_NO_CONTEXT;
+#endif
+}
+
+}  // namespace
+
+void EnsureThreadGlContext() {
+  thread_local std::unique_ptr<GlContext> own;
+  if (AnyContextCurrent()) return;
+  own = std::make_unique<GlContext>();
+}
+
 std::string GlContext::renderer() const {
   const GLubyte* name = glGetString(GL_RENDERER);
   return name ? reinterpret_cast<const char*>(name) : "unknown";

@@ -37,6 +37,11 @@ class GlContext {
   std::unique_ptr<Impl> impl_;
 };
 
+// Makes sure a GL context is current on the calling thread: keeps the one that is, or
+// creates this thread's own (kept until the thread ends) and makes it current. Throws
+// RenderError. Renderers made afterwards must be used on this thread only.
+void EnsureThreadGlContext();
+
 }  // namespace mend::render
 
 #endif  // MEND_RENDER_GL_CONTEXT_H_

@@ -51,6 +51,7 @@ bool World::Step() {
              " s (MuJoCo reset the state after a bad position, velocity or acceleration)";
     return false;
   }
+  if (step_hook_) step_hook_();
   return true;
 }
 

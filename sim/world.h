@@ -2,6 +2,7 @@
 #ifndef MEND_SIM_WORLD_H_
 #define MEND_SIM_WORLD_H_
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,9 @@ class World {
   World& operator=(const World&) = delete;
 
   const mjModel* model() const { return model_.get(); }
+  // For set-ups that change the world itself (a camera's true pose, a rock's friction);
+  // never for MEND's belief.
+  mjModel* mutable_model() { return model_.get(); }
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
   const RobotIndex& index() const { return index_; }
@@ -46,6 +50,9 @@ class World {
   // Steps for `seconds` with the current set points; false on a fault.
   bool StepFor(double seconds);
 
+  // Calls `hook` after every step from now on (an empty function removes it).
+  void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
+
   // Empty while the simulation is valid; otherwise what went wrong.
   const std::string& fault() const { return fault_; }
 
@@ -56,6 +63,7 @@ class World {
   RobotIndex index_;
   ServoSetPoints set_points_;
   std::string fault_;
+  std::function<void()> step_hook_;
 };
 
 }  // namespace mend::sim

@@ -1,8 +1,15 @@
 # the mend command-line program
 add_library(mend_cli
+  atomic_file.cc
   cmd_check.cc
+  cmd_run.cc
+  cmd_eye_eval.cc
   cmd_selftest.cc
+  cmd_snapshot.cc
   data_dir.cc
+  trace_json.cc
+  trace_text.cc
+  trial_video.cc
 )
 target_include_directories(mend_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mend_cli PUBLIC mend_sim mend_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -4,10 +4,14 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "render/image_io.h"
 #include "sim/model_loader.h"
 #include "sim/mujoco_errors.h"
 #include "tools/cmd_check.h"
+#include "tools/cmd_eye_eval.h"
+#include "tools/cmd_run.h"
 #include "tools/cmd_selftest.h"
+#include "tools/cmd_snapshot.h"
 #include "tools/data_dir.h"
 #include "tools/global_options.h"
 
@@ -38,12 +42,18 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   AddSelftestCommand(&app, &global, &exit_code);
   AddCheckCommand(&app, &global, &exit_code);
+  AddRunCommand(&app, &global, &exit_code);
+  AddEyeEvalCommand(&app, &global, &exit_code);
+  AddSnapshotCommand(&app, &global, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   } catch (const UsageError& e) {
+    std::cerr << "mend: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const mend::render::WriteError& e) {
     std::cerr << "mend: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const mend::sim::ModelError& e) {

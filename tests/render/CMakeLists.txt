@@ -1,1 +1,3 @@
 mend_add_test(render_camera_renderer_test SOURCES camera_renderer_test.cc LIBS mend_render mend_sim)
+mend_add_test(render_render_pipeline_test SOURCES render_pipeline_test.cc LIBS mend_render mend_sim)
+mend_add_test(render_image_io_test SOURCES image_io_test.cc LIBS mend_render)

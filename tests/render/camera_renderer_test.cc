@@ -33,7 +33,8 @@ TEST_F(CameraRendererTest, ContextReportsItsRenderer) {
 
 TEST_F(CameraRendererTest, StereoCameraSeesTheRockAtItsDepth) {
   sim::World world(std::string(MEND_TEST_DATA_DIR) + "/mjcf/pickup.xml");
-  CameraRenderer renderer(world.model());
+  // with shadows: the lit faces of the rock stay below saturation, so IsRockColour holds
+  CameraRenderer renderer(world.model(), {.shadows = true, .multisamples = -1});
   const int camera = world.index().eye_left;
   CameraImage image = renderer.Render(world.data(), camera, 320, 240);
   ASSERT_EQ(image.rgb.size(), 320u * 240u * 3u);

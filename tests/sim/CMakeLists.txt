@@ -3,3 +3,6 @@ mend_add_test(sim_arm_kinematics_test SOURCES arm_kinematics_test.cc LIBS mend_s
 mend_add_test(sim_mujoco_arm_test SOURCES mujoco_arm_test.cc LIBS mend_sim)
 mend_add_test(sim_error_sources_test SOURCES error_sources_test.cc LIBS mend_sim)
 mend_add_test(sim_selftest_test SOURCES selftest_test.cc LIBS mend_sim)
+mend_add_test(sim_mujoco_eye_test SOURCES mujoco_eye_test.cc LIBS mend_sim)
+mend_add_test(sim_camera_calibration_error_test SOURCES camera_calibration_error_test.cc LIBS mend_sim)
+mend_add_test(sim_outcome_setup_test SOURCES outcome_setup_test.cc LIBS mend_sim)

@@ -1,3 +1,8 @@
 mend_add_test(tools_mend_cli_test SOURCES mend_cli_test.cc LIBS mend_cli)
 target_compile_definitions(tools_mend_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_mend_cli_test mend)
+mend_add_test(tools_eye_cli_test SOURCES eye_cli_test.cc LIBS ${OpenCV_LIBS})
+target_include_directories(tools_eye_cli_test PRIVATE ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_compile_options(tools_eye_cli_test PRIVATE -Wno-deprecated-enum-enum-conversion)
+target_compile_definitions(tools_eye_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
+add_dependencies(tools_eye_cli_test mend)

@@ -1,0 +1,58 @@
+#include "sim/trial.h"
+
+#include <mujoco/mujoco.h>
+
+#include "sim/ground_truth.h"
+#include "sim/scene_stations.h"
+
+namespace mend::sim {
+namespace {
+
+constexpr uint64_t kArmStream = 1;
+constexpr uint64_t kCameraStream = 2;
+
+}  // namespace
+
+uint64_t StreamSeed(uint64_t trial_seed, uint64_t stream) {
+  // splitmix64 of the pair: well-mixed, platform-independent
+  uint64_t z = trial_seed * 0x9E3779B97F4A7C15ull + stream * 0xBF58476D1CE4E5B9ull + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge,
+                     const core::ActionLibrary& actions, core::RecoveryHandler& recovery,
+                     const std::vector<core::ExecutiveObserver*>& observers,
+                     const StepHook& step_hook) {
+  World world(config.scene);
+  if (step_hook) world.set_step_hook([&] { step_hook(world); });
+  ErrorSources arm_errors(config.arm_errors, StreamSeed(config.seed, kArmStream));
+  CameraCalibrationError camera_error(config.camera_error, StreamSeed(config.seed, kCameraStream));
+  MujocoArm arm(&world, &arm_errors, config.arm);
+  MujocoEye eye(&world, &arm, &camera_error, config.eye);
+
+  ObjectStart start;
+  if (!config.args.empty()) {
+    start.body = BodyName(config.args[0]);
+    const int body = mj_name2id(world.model(), mjOBJ_BODY, start.body.c_str());
+    if (body >= 0) start.position = TrueBodyPosition(world, body);
+  }
+
+  core::Executive executive(knowledge, actions, arm, eye, recovery, config.executive);
+  for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
+  core::PlanRequest request{config.plan, config.args, SceneStations(world.model()), {}};
+
+  TrialResult result;
+  const double started = world.data()->time;
+  result.run = executive.Run(request);
+  // let the scene come to rest before judging it (a released rock falls, a held one hangs)
+  world.StepFor(0.5);
+  result.trace = executive.trace();
+  result.score = ScoreTask(world, config.plan, config.args, start);
+  result.simulated_seconds = world.data()->time - started;
+  result.fault = world.fault();
+  return result;
+}
+
+}  // namespace mend::sim

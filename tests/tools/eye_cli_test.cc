@@ -1,0 +1,105 @@
+// Tests for tools/cmd_eye_eval.cc and tools/cmd_snapshot.cc through the built binary: bad
+// input exits 2 with a message, snapshots cover every case with distinct images, and
+// eye-eval is deterministic.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "tests/tools/cli_runner.h"
+
+namespace mend::tools {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::RunMend;
+
+std::string TempDir(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / (name + std::to_string(static_cast<long>(getpid())));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(EyeCliTest, EyeEvalRejectsBadInput) {
+  auto r = RunMend("eye-eval --placements 0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--placements"));
+  r = RunMend("eye-eval --calibration-error -0.01");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--calibration-error"));
+  r = RunMend("eye-eval --placements 1 --json /nonexistent-dir/e.json");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cannot write /nonexistent-dir/e.json"));
+}
+
+TEST(EyeCliTest, EyeEvalWritesTheKeysAndIsDeterministic) {
+  const std::string dir = TempDir("mend_eye_eval_");
+  std::filesystem::create_directories(dir);
+  const std::string args = "eye-eval --placements 3 --seed 5 --json ";
+  auto a = RunMend(args + dir + "/a.json");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  auto b = RunMend(args + dir + "/b.json");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const std::string json = ReadFile(dir + "/a.json");
+  EXPECT_EQ(json, ReadFile(dir + "/b.json"));
+  for (const char* key : {"\"locate_mean_mm\"", "\"locate_p95_mm\"", "\"lrth_mean_mm\"",
+                          "\"lrth_p95_mm\"", "\"zero_calibration_error\""}) {
+    EXPECT_THAT(json, HasSubstr(key));
+  }
+  EXPECT_THAT(a.output, HasSubstr("target: LOCATE p95 <= 10 mm"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EyeCliTest, SnapshotRejectsBadInput) {
+  auto r = RunMend("snapshot --out /tmp/never-written");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("give --outcomes"));
+  r = RunMend("snapshot --outcomes");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--out DIR is required"));
+  r = RunMend("snapshot --outcomes --out /proc/mend-snapshots");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cannot create the output directory /proc/mend-snapshots"));
+}
+
+TEST(EyeCliTest, SnapshotWritesOneDistinctOverviewPerCase) {
+  const std::string dir = TempDir("mend_snapshots_") + "/nested";
+  auto r = RunMend("snapshot --outcomes --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> cases = {
+      "left-touch", "right-touch",   "double-touch",       "palm-touch",
+      "in-grasp",   "outside-grasp", "slide-out-positive", "slide-out-negative"};
+  std::vector<cv::Mat> overviews;
+  const std::string index = ReadFile(dir + "/index.html");
+  for (const std::string& name : cases) {
+    const cv::Mat image = cv::imread(dir + "/" + name + "_overview.png");
+    ASSERT_FALSE(image.empty()) << name;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + name + "_left.png")) << name;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + name + "_right.png")) << name;
+    EXPECT_THAT(index, HasSubstr("src=\"" + name + "_overview.png\""));
+    overviews.push_back(image);
+  }
+  for (size_t i = 0; i < overviews.size(); ++i) {
+    for (size_t j = i + 1; j < overviews.size(); ++j) {
+      EXPECT_GT(cv::norm(overviews[i], overviews[j], cv::NORM_L1), 0)
+          << cases[i] << " and " << cases[j] << " look the same";
+    }
+  }
+  std::filesystem::remove_all(std::filesystem::path(dir).parent_path());
+}
+
+}  // namespace
+}  // namespace mend::tools

@@ -1,0 +1,139 @@
+#include "tools/cmd_run.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "core/exec/recovery_handler.h"
+#include "core/exec/trace_printer.h"
+#include "core/knowledge_loader.h"
+#include "tools/atomic_file.h"
+#include "tools/data_dir.h"
+#include "tools/global_options.h"
+#include "tools/trace_json.h"
+#include "tools/trace_text.h"
+#include "tools/trial_video.h"
+
+namespace mend::tools {
+namespace {
+
+struct RunOptions {
+  std::string plan;
+  std::vector<std::string> args;
+  std::vector<std::string> plan_files;
+  std::string kb;
+  std::string scene;
+  uint64_t seed = 1;
+  bool trace = false;
+  std::string json;
+  std::string video;
+};
+
+// The scene a plan runs in when --scene is not given: one with stations when it needs them.
+std::string DefaultScene(const RunOptions& options) {
+  bool stations = options.plan == "COLLECT";
+  for (const std::string& arg : options.args) stations = stations || arg.rfind("STATION", 0) == 0;
+  return stations ? "mjcf/collect.xml" : "mjcf/pickup.xml";
+}
+
+// The knowledge base and plans: --kb (or the shipped actions.kb), the shipped plans, and
+// every --plan-file. Prints the diagnostics and returns nothing when any file has an error.
+std::optional<core::Knowledge> LoadKnowledge(const std::filesystem::path& data_dir,
+                                             const RunOptions& options) {
+  std::vector<std::string> files = core::DefaultKnowledgeFiles(data_dir.string());
+  if (!options.kb.empty()) files.front() = options.kb;  // the shipped actions.kb comes first
+  files.insert(files.end(), options.plan_files.begin(), options.plan_files.end());
+  core::Parsed<core::Knowledge> knowledge = core::LoadKnowledgeFiles(files);
+  for (const core::Diagnostic& d : knowledge.diagnostics) {
+    if (d.severity == core::DiagnosticSeverity::kError)
+      std::cerr << core::FormatDiagnostic(d) << "\n";
+  }
+  if (!knowledge.ok()) return std::nullopt;
+  return std::move(*knowledge.value);
+}
+
+void PrintResult(const sim::TrialResult& result) {
+  std::cout << FormatTrace(result.trace);
+  std::cout << "status: " << core::RunStatusName(result.run.status) << ": " << result.run.report
+            << "\n";
+  std::printf("primitives sent: %d, nodes executed: %d, simulated time: %.1f s\n",
+              result.run.primitives_sent, result.run.nodes_executed, result.simulated_seconds);
+  if (!result.fault.empty()) std::cout << "simulation fault: " << result.fault << "\n";
+  if (result.score.scored) {
+    std::cout << "ground truth (scoring only): " << result.score.goal << ": "
+              << (result.score.success ? "yes" : "no") << " (" << result.score.verdict << ")\n";
+  }
+}
+
+int RunPlan(const GlobalOptions& global, const RunOptions& options) {
+  const auto data_dir = FindDataDir(global.data_dir);
+  std::optional<core::Knowledge> knowledge = LoadKnowledge(data_dir, options);
+  if (!knowledge) return kExitBadInput;
+
+  sim::TrialConfig config;
+  config.scene =
+      ResolveDataFile(data_dir, options.scene.empty() ? DefaultScene(options) : options.scene)
+          .string();
+  config.plan = options.plan;
+  config.args = options.args;
+  config.seed = options.seed;
+
+  core::ActionLibrary actions = core::ActionLibrary::Jpl();
+  core::AbortRecoveryHandler recovery;  // recovery/ replaces it (failure reason analysis)
+  core::TracePrinter printer(std::cout);
+  std::vector<core::ExecutiveObserver*> observers;
+  if (options.trace) observers.push_back(&printer);
+  std::unique_ptr<TrialVideo> video;
+  sim::StepHook hook;
+  if (!options.video.empty()) {
+    video = std::make_unique<TrialVideo>(options.video);
+    hook = [&](sim::World& world) { video->OnStep(world); };
+  }
+  sim::TrialResult result = sim::RunTrial(config, *knowledge, actions, recovery, observers, hook);
+  if (video) video->Finish();
+  if (result.run.status == core::RunStatus::kBadInput) {
+    for (const core::Diagnostic& d : result.run.diagnostics) {
+      std::cerr << "mend run: error: " << d.message << "\n";
+    }
+    return kExitBadInput;
+  }
+  PrintResult(result);
+  if (!options.json.empty()) {
+    WriteFileAtomically(options.json, TrialToJson(config, result).dump(2) + "\n");
+    std::cout << "wrote " << options.json << "\n";
+  }
+  if (video) std::cout << "wrote " << options.video << " (" << video->frames() << " frames)\n";
+  return result.run.status == core::RunStatus::kAchieved ? kExitOk : kExitNotAchieved;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app->add_subcommand(
+      "run",
+      "Execute one plan with MEND in physics and print the final execution trace.\n"
+      "Example: mend run --plan PICKUP --args ROCK1 --seed 1 --json out.json\n"
+      "         mend run --plan COLLECT --args ROCK1 STATION1 --trace\n"
+      "Exit codes: 0 task achieved, 3 aborted / human aid needed, 2 bad input, 1 internal.");
+  command->add_option("--plan", options->plan, "Plan (or action) to run, e.g. PICKUP")->required();
+  command->add_option("--args", options->args, "Constant arguments, e.g. ROCK1 STATION1");
+  command->add_option("--plan-file", options->plan_files, "Extra .plan files (repeatable)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--kb", options->kb, "Knowledge base instead of core/knowledge/actions.kb")
+      ->check(CLI::ExistingFile);
+  command->add_option("--scene", options->scene,
+                      "MJCF scene (default: mjcf/collect.xml for plans with a station, else "
+                      "mjcf/pickup.xml)");
+  command->add_option("--seed", options->seed, "Seed of the trial's error sources")
+      ->capture_default_str();
+  command->add_flag("--trace", options->trace,
+                    "Print the flow of control and data between MEND and the operative modules");
+  command->add_option("--json", options->json, "Write the final trace and status as JSON");
+  command->add_option("--video", options->video,
+                      "Record the trial from the overview camera (.avi, MJPG)");
+  command->callback([=] { *exit_code = RunPlan(*global, *options); });
+}
+
+}  // namespace mend::tools
