@@ -12,6 +12,7 @@ add_library(mend_core
   actions/grasp.cc
   actions/grasp_geometry.cc
   actions/letgo.cc
+  actions/lift.cc
   actions/locate.cc
   actions/locate_relative_to_hand.cc
   actions/move_hand_to.cc

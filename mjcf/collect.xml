@@ -19,16 +19,16 @@
       <site name="station1_site" pos="0 0 0.2" size="0.05" type="cylinder" rgba="0 0.6 0 0.3"
             group="4"/>
     </body>
-    <!-- sample container: an open box, inside 16 x 16 cm, floor at 2 cm, walls 10 cm -->
-    <body name="station2" pos="-0.05 -0.65 0">
+    <!-- sample container: an open tray, inside 16 x 16 cm, floor at 2 cm, walls 4 cm above it -->
+    <body name="station2" pos="0.3 0.55 0">
       <geom class="world" type="box" pos="0 0 0.01" size="0.09 0.09 0.01" rgba="0.2 0.35 0.6 1"/>
-      <geom class="world" type="box" pos="0.085 0 0.06" size="0.005 0.09 0.04"
+      <geom class="world" type="box" pos="0.085 0 0.04" size="0.005 0.09 0.02"
             rgba="0.2 0.35 0.6 1"/>
-      <geom class="world" type="box" pos="-0.085 0 0.06" size="0.005 0.09 0.04"
+      <geom class="world" type="box" pos="-0.085 0 0.04" size="0.005 0.09 0.02"
             rgba="0.2 0.35 0.6 1"/>
-      <geom class="world" type="box" pos="0 0.085 0.06" size="0.08 0.005 0.04"
+      <geom class="world" type="box" pos="0 0.085 0.04" size="0.08 0.005 0.02"
             rgba="0.2 0.35 0.6 1"/>
-      <geom class="world" type="box" pos="0 -0.085 0.06" size="0.08 0.005 0.04"
+      <geom class="world" type="box" pos="0 -0.085 0.04" size="0.08 0.005 0.02"
             rgba="0.2 0.35 0.6 1"/>
       <site name="station2_site" pos="0 0 0.02" size="0.06" type="cylinder" rgba="0 0.6 0 0.3"
             group="4"/>

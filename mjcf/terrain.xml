@@ -17,7 +17,7 @@
     <light name="fill" pos="-1 1 2.5" dir="0.4 -0.3 -1" directional="true"
            diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="ground" class="world" type="plane" size="4 4 0.1" material="ground_mat"/>
-    <camera name="overview" pos="1.6 -1.2 1.2" xyaxes="0.737 0.676 0 -0.354 0.386 0.852"
+    <camera name="overview" pos="1.3 -0.95 0.85" xyaxes="0.726 0.688 0 -0.324 0.342 0.882"
             fovy="50"/>
   </worldbody>
 </mujoco>

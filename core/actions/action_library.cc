@@ -6,9 +6,9 @@ namespace mend::core {
 
 ActionLibrary ActionLibrary::Jpl(const ActionTuning& tuning) {
   ActionLibrary library;
-  for (auto make :
-       {MakeLocate, MakeLocateRelativeToHand, MakeMoveHandTo, MakeMoveObjectTo, MakeApproach,
-        MakeMoveHandToGrasp, MakeTransport, MakeCloseUntilTouch, MakeGrasp, MakeOpen, MakeLetgo}) {
+  for (auto make : {MakeLocate, MakeLocateRelativeToHand, MakeMoveHandTo, MakeMoveObjectTo,
+                    MakeApproach, MakeMoveHandToGrasp, MakeTransport, MakeLift, MakeCloseUntilTouch,
+                    MakeGrasp, MakeOpen, MakeLetgo}) {
     library.Add(make(tuning));
   }
   return library;

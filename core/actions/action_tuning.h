@@ -23,6 +23,8 @@ struct ActionTuning {
   double at_point_tolerance = 0.02;
   // TRANSPORT carries the object this far above the station top and its own height (m).
   double transport_clearance = 0.06;
+  // LIFT raises the held object this far (m).
+  double lift_height = 0.15;
   // TRANSPORT aims the object's bottom this far above the station top: a gentle bump (m).
   double place_clearance = 0.002;
 };

@@ -21,6 +21,7 @@ std::unique_ptr<ActionRoutines> MakeApproach(const ActionTuning& tuning);      /
 std::unique_ptr<ActionRoutines> MakeMoveHandToGrasp(
     const ActionTuning& tuning);                                            // move_hand_to_grasp.cc
 std::unique_ptr<ActionRoutines> MakeTransport(const ActionTuning& tuning);  // transport.cc
+std::unique_ptr<ActionRoutines> MakeLift(const ActionTuning& tuning);       // lift.cc (ours)
 // ARM actions, specialisations of SEPARATE (3.4.1 2)
 std::unique_ptr<ActionRoutines> MakeCloseUntilTouch(
     const ActionTuning& tuning);                                        // close_until_touch.cc

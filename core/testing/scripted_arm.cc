@@ -113,6 +113,11 @@ ArmFeedback ScriptedArm::MoveTo(const HandFrame& target) {
   }
   hand_ = reached;
   if (held != nullptr) held->position = hand_.position + held_offset_;
+  if (held != nullptr && drop_on_next_carry_) {
+    drop_on_next_carry_ = false;
+    Release();
+    separation_ = 0;
+  }
   if (held == nullptr && ObjectBetweenFingers() == nullptr) left_touch_ = right_touch_ = 0;
   return Feedback(completion, detail);
 }

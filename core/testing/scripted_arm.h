@@ -36,6 +36,9 @@ class ScriptedArm : public ArmUnit {
   void SetServoBias(const Vec3& bias) { servo_bias_ = bias; }
   // The next Grasp lets the object slide out (thesis 5.3): the fingers close on nothing.
   void SlipNextGrasp() { slip_next_grasp_ = true; }
+  // The next MoveTo that carries an object lets it slip out on the way (too heavy or too
+  // slippery): the object falls to its support, the fingers close on nothing, touch goes quiet.
+  void DropOnNextCarry() { drop_on_next_carry_ = true; }
 
   // Counts, for tests and benchmarks.
   int moves() const { return moves_; }
@@ -61,6 +64,7 @@ class ScriptedArm : public ArmUnit {
   Vec3 servo_bias_{0, 0, 0};
   std::optional<std::pair<Completion, Vec3>> next_move_fault_;
   bool slip_next_grasp_ = false;
+  bool drop_on_next_carry_ = false;
   int moves_ = 0;
 };
 

@@ -63,8 +63,8 @@ TEST(CheckTest, DefinitionsRepeatedAcrossFilesAndUnknownFilesAreErrors) {
       CheckFiles({Root() + "/core/knowledge/actions.kb", pickup, pickup, Data("notes.txt")});
   const std::string text = FormatDiagnostics(diagnostics);
   EXPECT_THAT(text,
-              HasSubstr(pickup + ":9:1: error: plan 'PICKUP' is defined twice; first defined at " +
-                        pickup + ":9:1\n"));
+              HasSubstr(pickup + ":10:1: error: plan 'PICKUP' is defined twice; first defined at " +
+                        pickup + ":10:1\n"));
   EXPECT_THAT(text, HasSubstr(Data("notes.txt") +
                               ": error: unknown kind of file: knowledge files end in .kb, plans "
                               "in .plan\n"));

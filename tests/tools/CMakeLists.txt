@@ -6,3 +6,6 @@ target_include_directories(tools_eye_cli_test PRIVATE ${PROJECT_SOURCE_DIR} ${Op
 target_compile_options(tools_eye_cli_test PRIVATE -Wno-deprecated-enum-enum-conversion)
 target_compile_definitions(tools_eye_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_eye_cli_test mend)
+mend_add_test(tools_run_cli_test SOURCES run_cli_test.cc LIBS mend_cli)
+target_compile_definitions(tools_run_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
+add_dependencies(tools_run_cli_test mend)

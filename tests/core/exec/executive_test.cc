@@ -46,27 +46,36 @@ TEST(ExecutiveTest, PickupRunsToCompletionAndRockIsHeld) {
   const RunResult result = scene.Run("PICKUP", {"ROCK1"});
   ASSERT_EQ(result.status, RunStatus::kAchieved) << result.report;
   EXPECT_THAT(Actions(scene.executive.trace()),
-              ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)"));
+              ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)",
+                          "LIFT(ROCK1)"));
   for (const TraceNode& node : scene.executive.trace().nodes()) {
     EXPECT_EQ(node.status, NodeStatus::kCompleted) << node.label;
   }
   EXPECT_FALSE(scene.executive.trace().next().has_value());
-  // belief: the rock is in the hand; truth (only the test reads it): it is held
+  // belief: the rock is in the hand, raised by LIFT, and has proved MOVABLE
   const WorldModel& world = scene.executive.world();
+  const double lift = ActionTuning().lift_height;
   EXPECT_EQ(world.FindObject("ROCK1")->abstract_location(), AbstractLocation::InHand());
   EXPECT_EQ(world.hand().grasp_state(), GraspState::kHolding);
   EXPECT_NEAR(world.hand().grasp_height, 0.02, 1e-9);
+  EXPECT_NEAR(world.hand().frame.position[2], 0.02 + lift, 1e-9);
+  EXPECT_TRUE(world.FindObject("ROCK1")->known_movable);
   EXPECT_TRUE(world.IsConsistent());
-  EXPECT_TRUE(scene.world.FindObject("ROCK1")->held);
-  EXPECT_EQ(result.nodes_executed, 4);
-  EXPECT_EQ(result.primitives_sent, 1 + 1 + 1 + 2 + 1);  // SENSE, LOCATE, OPEN, 2 MOVETO, GRASP
+  // truth (only the test reads it): it is held, its bottom the lift height off the ground
+  const testing::ScriptedObject& rock = *scene.world.FindObject("ROCK1");
+  EXPECT_TRUE(rock.held);
+  EXPECT_NEAR(rock.bottom(), lift, 1e-9);
+  EXPECT_EQ(result.nodes_executed, 5);
+  // SENSE, LOCATE, OPEN, MOVE-HAND-TO-GRASP's 2 MOVETO, GRASP, LIFT's MOVETO
+  EXPECT_EQ(result.primitives_sent, 1 + 1 + 1 + 2 + 1 + 1);
   EXPECT_EQ(scene.executive.activity(), Activity::kIdle);
 }
 
 TEST(ExecutiveTest, WithinGraspAndGraspableAreUnverifiedBeforeGrasp) {
   test::ScriptedScene scene;
   ASSERT_EQ(scene.Run("PICKUP", {"ROCK1"}).status, RunStatus::kAchieved);
-  const TraceNode& grasp = scene.executive.trace().nodes().back();
+  ASSERT_EQ(scene.executive.trace().nodes().size(), 5u);
+  const TraceNode& grasp = scene.executive.trace().nodes()[3];
   ASSERT_EQ(grasp.call.action, "GRASP");
   EXPECT_EQ(grasp.label, "NODE-D");
   EXPECT_TRUE(scene.executive.trace().IsUnverified(grasp.id, {"WITHIN-GRASP", {"ROCK1"}}));
@@ -79,6 +88,14 @@ TEST(ExecutiveTest, WithinGraspAndGraspableAreUnverifiedBeforeGrasp) {
   EXPECT_FALSE(scene.executive.trace().IsUnverified(move.id, {"OPEN-HAND", {}}));
   EXPECT_FALSE(scene.executive.trace().IsUnverified(move.id, {"EMPTY-HAND", {}}));
   EXPECT_TRUE(scene.executive.trace().IsUnverified(move.id, {"GRASPABLE", {"ROCK1"}}));
+  // LIFT: IN-HAND verified by touch; MOVABLE unverified, the rock never carried before it
+  const TraceNode& lift = scene.executive.trace().nodes()[4];
+  ASSERT_EQ(lift.call.action, "LIFT");
+  EXPECT_EQ(lift.label, "NODE-E");
+  EXPECT_FALSE(scene.executive.trace().IsUnverified(lift.id, {"IN-HAND", {"ROCK1"}}));
+  ASSERT_EQ(lift.unverified.size(), 1u);
+  EXPECT_EQ(lift.unverified[0].kind, FailureKind::kConstraint);
+  EXPECT_TRUE(scene.executive.trace().IsUnverified(lift.id, {"MOVABLE", {"ROCK1"}}));
 }
 
 TEST(ExecutiveTest, HandLeftClosedMakesTheExecutiveInsertOpenBeforeMoveHandToGrasp) {
@@ -114,16 +131,17 @@ TEST(ExecutiveTest, ObserverSeesTheStateSequenceOfFigure33) {
   const std::vector<std::string> cycle = {"ACTION-INITIATOR", "ACTION-INTERPRETER", "EXECUTE",
                                           "ACTION-COMPLETOR"};
   std::vector<std::string> expected = {"IDLE", "PLAN-INITIATOR"};
-  for (int node = 0; node < 4; ++node) {
+  for (int node = 0; node < 5; ++node) {  // LOCATE, OPEN, MOVE-HAND-TO-GRASP, GRASP, LIFT
     expected.insert(expected.end(), cycle.begin(), cycle.begin() + 3);
     if (node == 2) expected.insert(expected.end(), {"ACTION-INTERPRETER", "EXECUTE"});
     expected.push_back("ACTION-COMPLETOR");
   }
   expected.insert(expected.end(), {"PLAN-COMPLETOR", "IDLE"});
   EXPECT_EQ(recorder.activities, expected);
-  EXPECT_EQ(recorder.Count(EventKind::kPrimitiveSent), 6);
-  EXPECT_EQ(recorder.Count(EventKind::kCompletionReceived), 6);
-  EXPECT_EQ(recorder.Count(EventKind::kUnverified), 3);  // GRASPABLE at D and C, WITHIN-GRASP at D
+  EXPECT_EQ(recorder.Count(EventKind::kPrimitiveSent), 7);
+  EXPECT_EQ(recorder.Count(EventKind::kCompletionReceived), 7);
+  // GRASPABLE at C and D, WITHIN-GRASP at D, MOVABLE at E
+  EXPECT_EQ(recorder.Count(EventKind::kUnverified), 4);
   EXPECT_EQ(recorder.Count(EventKind::kFailure), 0);
 }
 
@@ -146,7 +164,8 @@ TEST(ExecutiveTest, FailureMessageReachesRecoveryAndDefaultAbortsWithReport) {
             "MEND: PICKUP(ROCK1) aborted at NODE-C MOVE-HAND-TO-GRASP(ROCK1): completion message "
             "TOLERANCE-EXCEEDED (scripted fault). Unverified before it: GRASPABLE(ROCK1). No "
             "recovery is installed (core's default handler): human aid requested.");
-  EXPECT_EQ(scene.executive.trace().nodes().back().status, NodeStatus::kPending);  // GRASP
+  EXPECT_EQ(scene.executive.trace().nodes()[3].status, NodeStatus::kPending);  // GRASP
+  EXPECT_EQ(scene.executive.trace().nodes()[4].status, NodeStatus::kPending);  // LIFT
   EXPECT_THAT(recorder.activities, ::testing::Contains("RECOVERY"));
   EXPECT_EQ(recorder.activities.back(), "IDLE");
 }
@@ -180,15 +199,19 @@ TEST(ExecutiveTest, RecoveryNodesAreSplicedAfterTheFailedNodeAndExecutionContinu
   EXPECT_EQ(handler.failure.completion, Completion::kToleranceExceeded);
   EXPECT_EQ(handler.acquired.request.kind, PrimitiveKind::kSense);
   EXPECT_THAT(recorder.activities, ::testing::Contains("ACQUIRE"));
+  // Fig 3.8, with our LIFT after GRASP
   EXPECT_THAT(Actions(executive.trace()),
               ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)",
-                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)"));  // Fig 3.8
+                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
   const TraceNode& spliced = executive.trace().nodes()[3];
   EXPECT_EQ(spliced.origin, NodeOrigin::kRecovery);
   EXPECT_EQ(spliced.origin_node, executive.trace().nodes()[2].id);
-  EXPECT_EQ(spliced.label, "NODE-E");
+  EXPECT_EQ(spliced.label, "NODE-F");  // the plan's five nodes are A to E
   EXPECT_EQ(executive.trace().nodes()[2].status, NodeStatus::kFailed);
   EXPECT_EQ(executive.trace().nodes()[4].status, NodeStatus::kCompleted);
+  EXPECT_EQ(executive.trace().nodes()[4].label, "NODE-D");
+  EXPECT_EQ(executive.trace().nodes()[5].status, NodeStatus::kCompleted);
+  EXPECT_EQ(executive.trace().nodes()[5].label, "NODE-E");
 }
 
 TEST(ExecutiveTest, CollectRunsAndSetsStationOccupancy) {
@@ -198,8 +221,9 @@ TEST(ExecutiveTest, CollectRunsAndSetsStationOccupancy) {
   EXPECT_THAT(Actions(scene.executive.trace()),
               ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)",
                           "TRANSPORT(ROCK1, STATION1)", "LETGO(ROCK1, STATION1)"));
-  EXPECT_EQ(scene.executive.trace().nodes()[4].call.origin, "COLLECT");
-  EXPECT_EQ(scene.executive.trace().nodes()[0].call.origin, "COLLECT/PICKUP");
+  for (const TraceNode& node : scene.executive.trace().nodes()) {
+    EXPECT_EQ(node.call.origin, "COLLECT") << node.label;  // COLLECT calls no PICKUP
+  }
   const WorldModel& world = scene.executive.world();
   EXPECT_EQ(world.FindStation("STATION1")->occupant(), "ROCK1");
   EXPECT_EQ(world.FindObject("ROCK1")->abstract_location(), AbstractLocation::At("STATION1"));
@@ -223,6 +247,35 @@ TEST(ExecutiveTest, UnmovableRockSaturatesTransportAndAborts) {
   EXPECT_EQ(failed.call.action, "TRANSPORT");
   EXPECT_EQ(failed.failure->completion, Completion::kSaturation);
   EXPECT_TRUE(scene.executive.trace().IsUnverified(failed.id, {"MOVABLE", {"ROCK1"}}));
+}
+
+TEST(ExecutiveTest, UnmovableRockSaturatesLiftAtTheEndOfPickup) {
+  test::ScriptedScene scene;
+  scene.world.FindObject("ROCK1")->movable = false;
+  const RunResult result = scene.Run("PICKUP", {"ROCK1"});
+  EXPECT_EQ(result.status, RunStatus::kAborted);
+  const TraceNode& failed = *scene.executive.trace().Find(*result.failed_node);
+  EXPECT_EQ(ToString(failed.call), "LIFT(ROCK1)");
+  EXPECT_EQ(failed.label, "NODE-E");
+  EXPECT_EQ(failed.failure->source, FailureSource::kCompletionMessage);
+  EXPECT_EQ(failed.failure->completion, Completion::kSaturation);
+  EXPECT_TRUE(scene.executive.trace().IsUnverified(failed.id, {"MOVABLE", {"ROCK1"}}));
+  EXPECT_FALSE(scene.executive.world().FindObject("ROCK1")->known_movable);
+  EXPECT_NEAR(scene.world.FindObject("ROCK1")->bottom(), 0.0, 1e-9);  // still on the ground
+}
+
+TEST(ExecutiveTest, RockSlippingOutDuringLiftIsAFailedPostcondition) {
+  test::ScriptedScene scene;
+  scene.arm.DropOnNextCarry();
+  const RunResult result = scene.Run("PICKUP", {"ROCK1"});
+  EXPECT_EQ(result.status, RunStatus::kAborted);
+  const TraceNode& failed = *scene.executive.trace().Find(*result.failed_node);
+  EXPECT_EQ(ToString(failed.call), "LIFT(ROCK1)");
+  EXPECT_EQ(failed.failure->source, FailureSource::kPostcondition);
+  EXPECT_EQ(failed.failure->what, "IN-HAND(ROCK1)");
+  EXPECT_EQ(failed.failure->detail, "no touch once raised: the object slipped out");
+  EXPECT_FALSE(scene.executive.world().FindObject("ROCK1")->known_movable);
+  EXPECT_FALSE(scene.world.FindObject("ROCK1")->held);
 }
 
 TEST(ExecutiveTest, GraspOnNothingIsAFailedPostcondition) {

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 namespace mend::core {
 namespace {
 
@@ -96,6 +98,11 @@ struct MalformedCase {
   std::string text;
   std::string first_diagnostic;  // formatted
 };
+
+// gtest prints a case by its name (not as raw bytes, which hold pointers and change per run).
+void PrintTo(const MalformedCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class MalformedKbTest : public ::testing::TestWithParam<MalformedCase> {};
 

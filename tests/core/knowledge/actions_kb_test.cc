@@ -3,7 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include "core/actions/action_library.h"
 #include "core/kb/kb_parser.h"
@@ -11,6 +14,8 @@
 
 namespace mend::core {
 namespace {
+
+using ::testing::HasSubstr;
 
 // One action of Appendix 1: its parameters and its graph's nodes, written as the figure labels
 // them (OE, IE, PE/PC, CE, RESULT, FINDS, PROVIDES).
@@ -87,6 +92,21 @@ const std::vector<AppendixModel>& AppendixOne() {
   return table;
 }
 
+// Our actions beyond Appendix 1 (each a CHOICE commented in actions.kb), in the same notation:
+// every relation each has.
+const std::vector<AppendixModel>& Additions() {
+  static const std::vector<AppendixModel> table = {
+      {"LIFT",
+       {"rock"},
+       {{"OE", "SERVO-ERROR"},
+        {"OE", "COLLISION"},
+        {"CE", "MOVABLE(rock)"},
+        {"PE", "IN-HAND(rock)"},
+        {"RESULT", "OFF-SUPPORT(rock)"}}},
+  };
+  return table;
+}
+
 // The relations the shipped model has, in the same notation.
 std::set<std::pair<std::string, std::string>> Relations(const ActionModel& model) {
   std::set<std::pair<std::string, std::string>> relations;
@@ -106,8 +126,25 @@ const KnowledgeBase& Kb() {
   return test::ShippedKnowledge().kb;
 }
 
+// The text of the shipped actions.kb, comments included.
+std::string KbText() {
+  std::ifstream in(test::DataDir() + "/core/knowledge/actions.kb");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 TEST(ActionsKbTest, EveryActionOfAppendixOneHasEveryRelationItLists) {
-  ASSERT_EQ(Kb().ActionNames().size(), AppendixOne().size());
+  // the kb's actions are Appendix 1's and our additions, no others
+  std::set<std::string> expected_names;
+  for (const AppendixModel& model : AppendixOne()) expected_names.insert(model.action);
+  for (const AppendixModel& model : Additions()) {
+    EXPECT_EQ(expected_names.count(model.action), 0u) << model.action;
+    expected_names.insert(model.action);
+  }
+  const std::vector<std::string> names = Kb().ActionNames();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), expected_names);
+  ASSERT_EQ(names.size(), AppendixOne().size() + Additions().size());
   for (const AppendixModel& expected : AppendixOne()) {
     SCOPED_TRACE(expected.action);
     const ActionModel* model = Kb().FindAction(expected.action);
@@ -131,6 +168,41 @@ TEST(ActionsKbTest, AdditionsBeyondAppendixOneAreTheCommentedChoices) {
     extra += Relations(*Kb().FindAction(expected.action)).size() - expected.relations.size();
   }
   EXPECT_EQ(extra, 2u);
+  // our actions: exactly the relations listed, each introduced by a comment marking it CHOICE
+  const std::string text = KbText();
+  for (const AppendixModel& expected : Additions()) {
+    SCOPED_TRACE(expected.action);
+    const ActionModel* model = Kb().FindAction(expected.action);
+    ASSERT_NE(model, nullptr);
+    EXPECT_EQ(model->params, expected.params);
+    const std::set<std::pair<std::string, std::string>> listed(expected.relations.begin(),
+                                                               expected.relations.end());
+    EXPECT_EQ(Relations(*model), listed);
+    const std::string banner = "\n; " + expected.action + "(";
+    const std::size_t comment = text.find(banner);
+    const std::size_t definition = text.find("\n(ACTION-TYPE " + expected.action + " (");
+    ASSERT_NE(comment, std::string::npos);
+    ASSERT_NE(definition, std::string::npos);
+    ASSERT_LT(comment, definition);
+    const std::string block = text.substr(comment + 1, definition - comment);
+    EXPECT_THAT(block, HasSubstr("CHOICE: not in the thesis"));
+    EXPECT_THAT(block, ::testing::Not(HasSubstr("\n(")));  // the comment right above it
+  }
+  // LIFT's failure reason model, after TRANSPORT's (actions.kb)
+  const ActionModel& lift = *Kb().FindAction("LIFT");
+  EXPECT_EQ(lift.type, ActionType::kEffector);
+  const FailureReason& servo = *lift.FindReason(FailureKind::kOperational, {"SERVO-ERROR", {}});
+  ASSERT_EQ(servo.to_correct.size(), 1u);
+  EXPECT_EQ(servo.to_correct[0].name, "LIFT");
+  const FailureReason& in_hand =
+      *lift.FindReason(FailureKind::kPrecondition, {"IN-HAND", {"rock"}});
+  ASSERT_EQ(in_hand.undo_steps.size(), 1u);
+  EXPECT_EQ(in_hand.undo_steps[0].name, "OPEN");
+  ASSERT_EQ(in_hand.redo_steps.size(), 1u);
+  EXPECT_EQ(in_hand.redo_steps[0].name, "LIFT");
+  const FailureReason& movable = *lift.FindReason(FailureKind::kConstraint, {"MOVABLE", {"rock"}});
+  EXPECT_EQ(movable.decider, DeciderClass::kSimple);
+  EXPECT_GT(movable.severity, in_hand.severity);
 }
 
 TEST(ActionsKbTest, ActionTypesSeparateTheEyeFromTheArm) {

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/plan/plan_parser.h"
 #include "tests/core/test_support.h"
 
 namespace mend::core {
@@ -17,16 +18,23 @@ std::vector<std::string> Texts(const std::vector<ActionCall>& calls) {
   return texts;
 }
 
+std::vector<std::string> Origins(const std::vector<ActionCall>& calls) {
+  std::vector<std::string> origins;
+  for (const ActionCall& call : calls) origins.push_back(call.origin);
+  return origins;
+}
+
 TEST(InstantiateTest, PickupBindsRockToRock1) {
   const Knowledge& k = test::ShippedKnowledge();
   const Parsed<std::vector<ActionCall>> calls = InstantiatePlan(k.plans, k.kb, "PICKUP", {"ROCK1"});
   ASSERT_TRUE(calls.ok());
-  EXPECT_THAT(Texts(*calls.value),
-              ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)"));
-  EXPECT_EQ(calls.value->front().origin, "PICKUP");
+  // the steps of thesis 2.6, then our LIFT
+  EXPECT_THAT(Texts(*calls.value), ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)",
+                                               "GRASP(ROCK1)", "LIFT(ROCK1)"));
+  EXPECT_THAT(Origins(*calls.value), ::testing::Each(::testing::Eq("PICKUP")));
 }
 
-TEST(InstantiateTest, PlansCallingPlansAreExpanded) {
+TEST(InstantiateTest, CollectHasThePickupStepsOfTheThesisWithoutLift) {
   const Knowledge& k = test::ShippedKnowledge();
   const Parsed<std::vector<ActionCall>> calls =
       InstantiatePlan(k.plans, k.kb, "COLLECT", {"ROCK2", "STATION1"});
@@ -34,8 +42,26 @@ TEST(InstantiateTest, PlansCallingPlansAreExpanded) {
   EXPECT_THAT(Texts(*calls.value),
               ElementsAre("LOCATE(ROCK2)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK2)", "GRASP(ROCK2)",
                           "TRANSPORT(ROCK2, STATION1)", "LETGO(ROCK2, STATION1)"));
-  EXPECT_EQ(calls.value->front().origin, "COLLECT/PICKUP");
-  EXPECT_EQ(calls.value->back().origin, "COLLECT");
+  EXPECT_THAT(Origins(*calls.value), ::testing::Each(::testing::Eq("COLLECT")));  // no PICKUP
+}
+
+TEST(InstantiateTest, PlansCallingPlansAreExpanded) {
+  // the shipped plans call no plan: a test plan calls PICKUP, whose steps it binds in turn
+  Parsed<PlanLibrary> plans = ParsePlans(
+      "PLACE = (rock, station)\nBEGIN\n  PICKUP(rock);\n  TRANSPORT(rock, station);\n"
+      "  LETGO(rock, station)\nEND\n",
+      "place.plan");
+  ASSERT_TRUE(plans.ok());
+  Knowledge k = test::ShippedKnowledge();
+  k.plans.Merge(*plans.value);
+  const Parsed<std::vector<ActionCall>> calls =
+      InstantiatePlan(k.plans, k.kb, "PLACE", {"ROCK2", "STATION1"});
+  ASSERT_TRUE(calls.ok());
+  EXPECT_THAT(Texts(*calls.value),
+              ElementsAre("LOCATE(ROCK2)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK2)", "GRASP(ROCK2)",
+                          "LIFT(ROCK2)", "TRANSPORT(ROCK2, STATION1)", "LETGO(ROCK2, STATION1)"));
+  EXPECT_THAT(Origins(*calls.value), ElementsAre("PLACE/PICKUP", "PLACE/PICKUP", "PLACE/PICKUP",
+                                                 "PLACE/PICKUP", "PLACE/PICKUP", "PLACE", "PLACE"));
 }
 
 TEST(InstantiateTest, ASingleActionCanBeRun) {
@@ -54,7 +80,7 @@ TEST(InstantiateTest, UnboundParameterIsReportedAtThePlan) {
   EXPECT_EQ(calls.diagnostics[0].message,
             "COLLECT expects 2 argument(s): parameter 'station' is unbound");
   EXPECT_THAT(calls.diagnostics[0].location.file, ::testing::EndsWith("collect.plan"));
-  EXPECT_EQ(calls.diagnostics[0].location.line, 4);
+  EXPECT_EQ(calls.diagnostics[0].location.line, 6);  // COLLECT = (rock, station)
 }
 
 TEST(InstantiateTest, ExtraAndNonConstantArgumentsAreReported) {

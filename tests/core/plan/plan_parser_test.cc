@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "core/kb/kb_parser.h"
 #include "core/plan/plan_validator.h"
 
@@ -60,6 +62,11 @@ struct MalformedPlan {
   std::string text;
   std::string first_diagnostic;
 };
+
+// gtest prints a case by its name (not as raw bytes, which hold pointers and change per run).
+void PrintTo(const MalformedPlan& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class MalformedPlanTest : public ::testing::TestWithParam<MalformedPlan> {};
 

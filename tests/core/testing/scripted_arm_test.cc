@@ -64,5 +64,18 @@ TEST_F(ScriptedArmTest, ScriptedFaultsAndEyeBias) {
   EXPECT_EQ(eye.Locate("ROCK9").completion, Completion::kNotFound);
 }
 
+TEST_F(ScriptedArmTest, ADroppedObjectFallsOutOfTheHandOnTheNextCarry) {
+  arm_.DropOnNextCarry();
+  arm_.MoveTo({{0.5, 0, 0.02}, {0, 0, -1}, {0, 1, 0}});  // nothing held yet: nothing dropped
+  EXPECT_GT(arm_.Grasp().left_touch, 0);
+  const ArmFeedback lifted = arm_.MoveTo({{0.5, 0, 0.17}, {0, 0, -1}, {0, 1, 0}});
+  EXPECT_EQ(lifted.completion, Completion::kCompleted);
+  EXPECT_EQ(lifted.left_touch, 0);
+  EXPECT_EQ(lifted.right_touch, 0);
+  EXPECT_DOUBLE_EQ(lifted.finger_separation, 0);
+  EXPECT_FALSE(world_.FindObject("ROCK1")->held);
+  EXPECT_DOUBLE_EQ(world_.FindObject("ROCK1")->position[2], 0.02);  // back on the ground
+}
+
 }  // namespace
 }  // namespace mend::core::testing

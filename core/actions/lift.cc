@@ -1,0 +1,54 @@
+// LIFT(object): raise the held object straight up off its support. Not an action of the
+// thesis: PICKUP (2.6, Fig 4.5) ends with GRASP, which leaves the rock on the ground; our
+// PICKUP ends with LIFT so that a pick-up really picks the rock up. COLLECT does not use it:
+// TRANSPORT lifts by itself, and 4.6.5 needs TRANSPORT to be the first motion of a held rock.
+#include "core/actions/belief_checks.h"
+#include "core/actions/grasp_geometry.h"
+#include "core/actions/jpl_actions.h"
+
+namespace mend::core {
+namespace {
+
+class Lift : public ActionRoutines {
+ public:
+  explicit Lift(const ActionTuning& tuning)
+      : ActionRoutines("LIFT", {ParamKind::kObject}, tuning) {}
+
+  // INTERPRET: one MOVETO, the hand's frame raised by the lift height.
+  Interpretation Interpret(const ActionCall& /*call*/, const WorldModel& world) const override {
+    const HandFrame& hand = world.hand().frame;
+    return {{Primitive::MoveTo(AtHeight(hand, hand.position[2] + tuning().lift_height))},
+            std::nullopt};
+  }
+
+  // FINISH-UP: the object must still be felt between the fingers once raised; an object that
+  // slipped out is the failed postcondition IN-HAND. A carried object has proved MOVABLE.
+  FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& /*replies*/,
+                          WorldModel* world) const override {
+    const std::string& object = Arg(call, 0);
+    if (!TouchActive(world->hand(), tuning())) {
+      return FinishUpResult::Failed("IN-HAND(" + object + ")",
+                                    "no touch once raised: the object slipped out");
+    }
+    world->Object(object).known_movable = true;
+    return FinishUpResult::Ok();
+  }
+
+ protected:
+  // INITIATE: the object in the hand (touch); MOVABLE only if it has been carried before.
+  Judgement CheckCondition(const Condition& condition, const ActionCall& call,
+                           const WorldModel& world) const override {
+    const std::string& name = condition.what.name;
+    if (name == "IN-HAND") return JudgeInHand(world, Arg(call, 0), tuning());
+    if (name == "MOVABLE") return JudgeMovable(world, Arg(call, 0));
+    return ActionRoutines::CheckCondition(condition, call, world);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ActionRoutines> MakeLift(const ActionTuning& tuning) {
+  return std::make_unique<Lift>(tuning);
+}
+
+}  // namespace mend::core
