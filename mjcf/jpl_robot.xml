@@ -12,7 +12,7 @@
 -->
 <mujoco model="jpl_robot">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="Euler"/>
+  <option timestep="0.002" integrator="Euler" cone="elliptic"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="640" offheight="480"/>
@@ -140,7 +140,7 @@
   <!-- position servos with force limits: a blocked motion saturates -->
   <actuator>
     <position name="waist_servo" joint="waist" kp="3000" forcerange="-80 80"/>
-    <position name="shoulder_servo" joint="shoulder" kp="4000" forcerange="-120 120"/>
+    <position name="shoulder_servo" joint="shoulder" kp="4000" forcerange="-80 80"/>
     <position name="boom_servo" joint="boom" kp="4000" forcerange="-120 120"/>
     <position name="wrist_roll_servo" joint="wrist_roll" kp="300" forcerange="-15 15"/>
     <position name="wrist_pitch_servo" joint="wrist_pitch" kp="300" forcerange="-15 15"/>

@@ -13,7 +13,9 @@ add_library(mend_sim
   mujoco_eye.cc
   outcome_setup.cc
   robot_index.cc
+  rock_variation.cc
   rock_placement.cc
+  scenarios.cc
   scene_stations.cc
   selftest.cc
   servo.cc

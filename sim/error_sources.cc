@@ -8,11 +8,20 @@ ErrorSources::ErrorSources(const ErrorConfig& config, uint64_t seed) : config_(c
 }
 
 std::array<double, kArm> ErrorSources::NextServoError() {
+  const int move = moves_++;
+  if (auto at = injected_at_.find(move); at != injected_at_.end()) {
+    DrawServoError();  // keep the random stream aligned with an uninjected trial
+    return at->second;
+  }
   if (injected_) {
     std::array<double, kArm> offset = *injected_;
     injected_.reset();
     return offset;
   }
+  return DrawServoError();
+}
+
+std::array<double, kArm> ErrorSources::DrawServoError() {
   std::array<double, kArm> offset{};
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 1.0);

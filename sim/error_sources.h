@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
 
@@ -41,11 +42,24 @@ class ErrorSources {
   // Makes the next MOVETO end offset by exactly `offset` (tests and scenarios).
   void InjectServoError(const std::array<double, kArm>& offset) { injected_ = offset; }
 
+  // Makes MOVETO number `move` of the trial (0 = the first) end offset by exactly `offset`,
+  // instead of its random draw (scenarios: the injected error dominates the seed's).
+  void InjectServoErrorAtMove(int move, const std::array<double, kArm>& offset) {
+    injected_at_[move] = offset;
+  }
+
+  // How many MOVETOs have drawn their servo error so far.
+  int moves() const { return moves_; }
+
  private:
+  std::array<double, kArm> DrawServoError();
+
   ErrorConfig config_;
   std::mt19937_64 rng_;
   std::array<double, kPotChannels> pot_offsets_{};
   std::optional<std::array<double, kArm>> injected_;
+  std::map<int, std::array<double, kArm>> injected_at_;
+  int moves_ = 0;
 };
 
 }  // namespace mend::sim

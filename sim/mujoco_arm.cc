@@ -109,22 +109,23 @@ core::ArmFeedback MujocoArm::MoveTo(const core::HandFrame& target) {
     if (t > 0.05 && fastest < 1e-3) break;
   }
 
+  core::ArmFeedback feedback = Feedback(core::Completion::kCompleted, &target);
+  const double position_error = PositionDistance(feedback.hand, target);
+  const double orientation_error = OrientationDistance(feedback.hand, target);
+  feedback.tolerance_exceeded = position_error > config_.position_tolerance ||
+                                orientation_error > config_.orientation_tolerance;
+  const std::string off = "hand " + std::to_string(position_error * 1000).substr(0, 6) + " mm, " +
+                          std::to_string(orientation_error).substr(0, 5) +
+                          " rad from the planned frame";
   if (!saturated.empty()) {
-    core::ArmFeedback feedback = Feedback(core::Completion::kSaturation, &target);
+    feedback.completion = core::Completion::kSaturation;
     feedback.saturated = saturated;
     feedback.detail = "stopped: " + saturated.front() + " at its force limit for " +
-                      std::to_string(config_.saturation_time).substr(0, 5) + " s";
-    return feedback;
-  }
-  core::ArmFeedback feedback = Feedback(core::Completion::kCompleted, &target);
-  double position_error = PositionDistance(feedback.hand, target);
-  double orientation_error = OrientationDistance(feedback.hand, target);
-  if (position_error > config_.position_tolerance ||
-      orientation_error > config_.orientation_tolerance) {
+                      std::to_string(config_.saturation_time).substr(0, 5) + " s" +
+                      (feedback.tolerance_exceeded ? "; TOLERANCE-EXCEEDED: " + off : "");
+  } else if (feedback.tolerance_exceeded) {
     feedback.completion = core::Completion::kToleranceExceeded;
-    feedback.detail = "hand " + std::to_string(position_error * 1000).substr(0, 6) + " mm, " +
-                      std::to_string(orientation_error).substr(0, 5) +
-                      " rad from the planned frame";
+    feedback.detail = off;
   }
   return feedback;
 }

@@ -26,22 +26,33 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
                      const std::vector<core::ExecutiveObserver*>& observers,
                      const StepHook& step_hook) {
   World world(config.scene);
-  if (step_hook) world.set_step_hook([&] { step_hook(world); });
   ErrorSources arm_errors(config.arm_errors, StreamSeed(config.seed, kArmStream));
-  CameraCalibrationError camera_error(config.camera_error, StreamSeed(config.seed, kCameraStream));
-  MujocoArm arm(&world, &arm_errors, config.arm);
-  MujocoEye eye(&world, &arm, &camera_error, config.eye);
+  for (const auto& [move, offset] : config.servo_injections) {
+    arm_errors.InjectServoErrorAtMove(move, offset);
+  }
+  CameraCalibrationError camera_error =
+      config.camera_error_fixed
+          ? *config.camera_error_fixed
+          : CameraCalibrationError(config.camera_error, StreamSeed(config.seed, kCameraStream));
 
   ObjectStart start;
   if (!config.args.empty()) {
     start.body = BodyName(config.args[0]);
     const int body = mj_name2id(world.model(), mjOBJ_BODY, start.body.c_str());
-    if (body >= 0) start.position = TrueBodyPosition(world, body);
+    if (body >= 0) {
+      ApplyRockVariation(&world, body, config.rock);
+      if (config.rock_pose) PlaceRock(&world, body, *config.rock_pose);
+      start.position = TrueBodyPosition(world, body);
+    }
   }
+  if (step_hook) world.set_step_hook([&] { step_hook(world); });
+  MujocoArm arm(&world, &arm_errors, config.arm);
+  MujocoEye eye(&world, &arm, &camera_error, config.eye);
 
   core::Executive executive(knowledge, actions, arm, eye, recovery, config.executive);
   for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
-  core::PlanRequest request{config.plan, config.args, SceneStations(world.model()), {}};
+  core::PlanRequest request{
+      config.plan, config.args, SceneStations(world.model()), {}, config.prior};
 
   TrialResult result;
   const double started = world.data()->time;

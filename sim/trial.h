@@ -3,8 +3,11 @@
 #ifndef MEND_SIM_TRIAL_H_
 #define MEND_SIM_TRIAL_H_
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,8 @@
 #include "sim/error_sources.h"
 #include "sim/mujoco_arm.h"
 #include "sim/mujoco_eye.h"
+#include "sim/rock_placement.h"
+#include "sim/rock_variation.h"
 #include "sim/task_score.h"
 
 namespace mend::sim {
@@ -31,6 +36,13 @@ struct TrialConfig {
   ArmConfig arm;
   EyeConfig eye;
   core::ExecutiveOptions executive;
+
+  // Injected errors (scenarios): they dominate whatever the seed draws.
+  std::map<int, std::array<double, kArm>> servo_injections;  // MOVETO number -> offset
+  std::optional<CameraCalibrationError> camera_error_fixed;  // replaces the drawn one
+  RockVariation rock;                                        // of the first argument's body
+  std::optional<RockPose> rock_pose;              // where the first argument's rock starts
+  std::vector<core::PriorObjectKnowledge> prior;  // what MEND knows from earlier tasks
 };
 
 struct TrialResult {

@@ -101,6 +101,11 @@ bool Executive::InitiatePlan(const PlanRequest& request, RunResult* result) {
   world_.Reset();
   for (const StationDescriptor& station : request.stations) world_.AddStation(station);
   for (const FrameDescriptor& frame : request.frames) world_.AddFrame(frame);
+  for (const PriorObjectKnowledge& prior : request.prior) {
+    ObjectDescriptor& object = world_.Object(prior.object);
+    object.known_graspable = prior.graspable;
+    object.known_movable = prior.movable;
+  }
   world_.SetMaxSeparation(arm_.MaxSeparation());
   trace_.Build(CallText(request.plan, request.args), *calls.value);
   // the hand state descriptor starts from what the ARM senses now

@@ -32,11 +32,21 @@ struct ExecutiveOptions {
 
 // What to run: a plan (or a single action) with constant arguments, and the stations and
 // frames the world model starts with (objects come from LOCATE).
+// What MEND learnt about an object in earlier tasks (thesis 4.6.2: "the rock had been
+// previously picked up indicating that it is both GRASPABLE and MOVABLE"). No location: that
+// still comes from LOCATE.
+struct PriorObjectKnowledge {
+  std::string object;
+  bool graspable = false;  // it has been held before
+  bool movable = false;    // it has been carried before
+};
+
 struct PlanRequest {
   std::string plan;
   std::vector<std::string> args;
   std::vector<StationDescriptor> stations;
   std::vector<FrameDescriptor> frames;
+  std::vector<PriorObjectKnowledge> prior;
 };
 
 enum class RunStatus {

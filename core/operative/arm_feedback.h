@@ -26,6 +26,10 @@ struct ArmFeedback {
   double right_touch = 0;
   // Distance between the inner finger pads, from the finger potentiometers (m).
   double finger_separation = 0;
+  // MOVETO only: the end pose from the readings is farther from `planned` than the ARM's
+  // tolerance. Set with kToleranceExceeded, and also with kSaturation when a stopped move
+  // ended out of tolerance (the thesis's "SATURATION and TOLERANCE-EXCEEDED", 4.6.2).
+  bool tolerance_exceeded = false;
   // Actuators that sat at their force limit during the primitive (MJCF actuator names).
   std::vector<std::string> saturated;
   // Free text for traces, e.g. which actuator saturated and for how long.

@@ -53,7 +53,7 @@ struct ScriptedScene {
 
   // Runs `plan` with `args` and the scene's stations.
   RunResult Run(const std::string& plan, const std::vector<std::string>& args) {
-    return executive.Run(PlanRequest{plan, args, world.StationDescriptors(), {}});
+    return executive.Run(PlanRequest{plan, args, world.StationDescriptors(), {}, {}});
   }
 
   testing::ScriptedWorld world;

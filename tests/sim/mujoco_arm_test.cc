@@ -42,6 +42,7 @@ TEST_F(MujocoArmTest, MoveToWithoutErrorCompletesWithinTolerance) {
   EXPECT_LT(PositionDistance(feedback.hand, Above(0.15)), arm_.config().position_tolerance);
   EXPECT_LT(PositionDistance(TrueHandFrame(world_), Above(0.15)), 0.003);
   EXPECT_TRUE(feedback.saturated.empty());
+  EXPECT_FALSE(feedback.tolerance_exceeded);
   EXPECT_EQ(feedback.joint_angles.size(), 6u);
 }
 
@@ -50,6 +51,7 @@ TEST_F(MujocoArmTest, ServoErrorAboveToleranceReportsToleranceExceeded) {
   errors_.InjectServoError({0.0, 0.04, 0.0, 0.0, 0.0, 0.0});  // 0.04 rad at the shoulder
   core::ArmFeedback feedback = arm_.MoveTo(Above(0.10));
   EXPECT_EQ(feedback.completion, Completion::kToleranceExceeded);
+  EXPECT_TRUE(feedback.tolerance_exceeded);
   EXPECT_GT(PositionDistance(feedback.hand, Above(0.10)), arm_.config().position_tolerance);
   EXPECT_THAT(feedback.detail, ::testing::HasSubstr("mm"));
 }
@@ -70,6 +72,9 @@ TEST_F(MujocoArmTest, DescendingOntoTheRockTopSaturates) {
   EXPECT_EQ(feedback.completion, Completion::kSaturation) << feedback.detail;
   EXPECT_FALSE(feedback.saturated.empty());
   EXPECT_THAT(feedback.detail, ::testing::HasSubstr("force limit"));
+  // stopped far above its destination: also out of tolerance (thesis 4.6.2's two triggers)
+  EXPECT_TRUE(feedback.tolerance_exceeded);
+  EXPECT_THAT(feedback.detail, ::testing::HasSubstr("TOLERANCE-EXCEEDED"));
   // stopped well above the planned frame: the fingertips rest on the rock
   EXPECT_GT(feedback.hand.position[2], rest_[2] + 0.04);
 }

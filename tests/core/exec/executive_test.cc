@@ -110,7 +110,7 @@ TEST(ExecutiveTest, HandLeftClosedMakesTheExecutiveInsertOpenBeforeMoveHandToGra
   Recorder recorder;
   executive.AddObserver(&recorder);
   const RunResult result =
-      executive.Run(PlanRequest{"GRAB", {"ROCK1"}, scene.world.StationDescriptors(), {}});
+      executive.Run(PlanRequest{"GRAB", {"ROCK1"}, scene.world.StationDescriptors(), {}, {}});
   ASSERT_EQ(result.status, RunStatus::kAchieved) << result.report;
   EXPECT_THAT(Actions(executive.trace()),
               ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)"));
@@ -193,7 +193,7 @@ TEST(ExecutiveTest, RecoveryNodesAreSplicedAfterTheFailedNodeAndExecutionContinu
   executive.AddObserver(&recorder);
   scene.arm.FailNextMove(Completion::kToleranceExceeded, {0.0, 0.03, 0.0});
   const RunResult result =
-      executive.Run(PlanRequest{"PICKUP", {"ROCK1"}, scene.world.StationDescriptors(), {}});
+      executive.Run(PlanRequest{"PICKUP", {"ROCK1"}, scene.world.StationDescriptors(), {}, {}});
   ASSERT_EQ(result.status, RunStatus::kAchieved) << result.report;
   EXPECT_EQ(handler.calls, 1);
   EXPECT_EQ(handler.failure.completion, Completion::kToleranceExceeded);
@@ -332,7 +332,7 @@ TEST(ExecutiveTest, StationAlreadyOccupiedIsAFalsePreconditionNothingAchieves) {
   scene.world.FindObject("ROCK1")->position = {0.5, 0.1, 0.02};
   Executive executive(knowledge, scene.actions, scene.arm, scene.eye, scene.recovery);
   const RunResult result = executive.Run(
-      PlanRequest{"TWO", {"ROCK1", "ROCK2", "STATION1"}, scene.world.StationDescriptors(), {}});
+      PlanRequest{"TWO", {"ROCK1", "ROCK2", "STATION1"}, scene.world.StationDescriptors(), {}, {}});
   EXPECT_EQ(result.status, RunStatus::kAborted);
   const TraceNode& failed = *executive.trace().Find(*result.failed_node);
   EXPECT_EQ(ToString(failed.call), "TRANSPORT(ROCK2, STATION1)");
@@ -352,6 +352,32 @@ TEST(ExecutiveTest, TracePrinterShowsTheFlowBetweenMendAndTheOperativeModules) {
   EXPECT_THAT(text, HasSubstr("  <-- [EYE COMPLETED] ROCK1 location (0.500, 0.000, 0.020)"));
   EXPECT_THAT(text, HasSubstr("      (UNVERIFIED NODE-D WITHIN-GRASP(ROCK1))\n"));
   EXPECT_THAT(text, HasSubstr("MEND  plan ACHIEVED: MEND: PICKUP(ROCK1) achieved"));
+}
+
+}  // namespace
+}  // namespace mend::core
+
+namespace mend::core {
+namespace {
+
+TEST(ExecutivePriorKnowledgeTest, AnObjectHeldBeforeHasItsGraspableAndMovableVerified) {
+  // thesis 4.6.2: "the rock had been previously picked up indicating that it is both
+  // GRASPABLE and MOVABLE"
+  test::ScriptedScene scene;
+  PlanRequest request{"PICKUP", {"ROCK1"}, scene.world.StationDescriptors(), {}, {}};
+  request.prior.push_back({"ROCK1", /*graspable=*/true, /*movable=*/true});
+  const RunResult result = scene.executive.Run(request);
+  ASSERT_EQ(result.status, RunStatus::kAchieved) << result.report;
+  const ExecutionTrace& trace = scene.executive.trace();
+  for (const TraceNode& node : trace.nodes()) {
+    EXPECT_FALSE(trace.IsUnverified(node.id, {"GRASPABLE", {"ROCK1"}})) << node.label;
+    EXPECT_FALSE(trace.IsUnverified(node.id, {"MOVABLE", {"ROCK1"}})) << node.label;
+  }
+  // without it, GRASPABLE stays an estimate (the control)
+  test::ScriptedScene fresh;
+  fresh.Run("PICKUP", {"ROCK1"});
+  EXPECT_TRUE(fresh.executive.trace().IsUnverified(2, {"GRASPABLE", {"ROCK1"}}) ||
+              fresh.executive.trace().IsUnverified(3, {"GRASPABLE", {"ROCK1"}}));
 }
 
 }  // namespace
