@@ -3,3 +3,4 @@
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(recovery)

@@ -9,6 +9,7 @@ add_library(mend_core
   actions/approach.cc
   actions/belief_checks.cc
   actions/close_until_touch.cc
+  actions/fra_tests.cc
   actions/grasp.cc
   actions/grasp_geometry.cc
   actions/letgo.cc
@@ -48,6 +49,7 @@ target_compile_features(mend_core PUBLIC cxx_std_20)
 add_library(mend_core_testing
   testing/scripted_arm.cc
   testing/scripted_eye.cc
+  testing/scripted_failures.cc
   testing/scripted_world.cc
 )
 target_link_libraries(mend_core_testing PUBLIC mend_core)

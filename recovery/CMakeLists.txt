@@ -1,3 +1,13 @@
 # mend_recovery: failure reason analysis, DECIDER, MOA, PLAN-PATCHER. No MuJoCo, OpenCV or GL.
-add_library(mend_recovery INTERFACE)
-target_link_libraries(mend_recovery INTERFACE mend_core)
+add_library(mend_recovery
+  failure_tree.cc
+  failure_tree_builder.cc
+  failure_tree_dot.cc
+  explanation.cc
+  plan_patcher.cc
+  fra_recovery_handler.cc
+  policy.cc
+  recovery_episode.cc
+)
+target_link_libraries(mend_recovery PUBLIC mend_core)
+

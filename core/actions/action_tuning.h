@@ -27,6 +27,20 @@ struct ActionTuning {
   double lift_height = 0.15;
   // TRANSPORT aims the object's bottom this far above the station top: a gentle bump (m).
   double place_clearance = 0.002;
+
+  // FRA-ROUTINE tests (thesis 4.5, Fig 4.4; core/actions/fra_tests.h).
+  // NEAR-DESTINATION: the hand (from the potentiometers) within this of the grasp frame that
+  // MOVE-HAND-TO-GRASP computes from belief (m). A hand that bumped onto the rock stops about
+  // half the rock's height plus the fingertip length above that frame.
+  double near_destination_tolerance = 0.07;
+  // PESV: the position error (hand minus planned) projected on the sliding vector exceeds
+  // this (m).
+  double pesv_tolerance = 0.01;
+  // NOT-GRASPABLE is unlikely when the EYE's width estimate is at least this much narrower than
+  // the open hand (m).
+  double graspable_margin = 0.01;
+  // "The hand has not moved" (4.6.5): it moved less than this during the failed primitive (m).
+  double unmoved_tolerance = 0.01;
 };
 
 }  // namespace mend::core

@@ -1,6 +1,7 @@
 // APPROACH(object) (thesis 3.4.1 1c): the hand a small distance above the object, e.g. so the
 // EYE can locate it relative to the hand.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
 #include "core/actions/jpl_actions.h"
 
@@ -20,6 +21,13 @@ class Approach : public ActionRoutines {
   }
 
   // FINISH-UP: the default; nothing beyond the ARM's own tolerance check.
+
+  // FRA-ROUTINE: as MOVE-HAND-TO; the approach point lies above the rock, so a wrong LOCATION
+  // is unlikely to make the move itself fail.
+  FraResult Fra(const AnalysisInput& input) const override {
+    return ServoOrCollision(input,
+                            {Reason(FailureKind::kInformation, "LOCATION", {Arg(input.call, 0)})});
+  }
 
  protected:
   // INITIATE: "check that the hand is not holding any object"; the LOCATION must be known.

@@ -1,6 +1,7 @@
 // CLOSE-UNTIL-TOUCH(object) (thesis 3.4.1 2b): close the fingers, stopping at the first touch;
 // afterwards ABSTRACT-LOCATION says only that the hand touches the object.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -25,6 +26,12 @@ class CloseUntilTouch : public ActionRoutines {
     }
     world->SetAbstractLocation(object, AbstractLocation::TouchingHand());
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE: closing without a touch means the object was not between the fingers.
+  FraResult Fra(const AnalysisInput& input) const override {
+    return FraVerdict({Reason(FailureKind::kPrecondition, "WITHIN-GRASP", {Arg(input.call, 0)})},
+                      {}, "the fingers closed without a touch");
   }
 
  protected:

@@ -1,5 +1,6 @@
 // GRASP(object) (thesis 3.4.1 2a): close until touch and keep squeezing for a firm grip.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -32,6 +33,23 @@ class Grasp : public ActionRoutines {
     descriptor.width = hand.finger_separation;
     descriptor.known_graspable = true;
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE (4.6.4): fingers that closed on nothing leave SLIDE-OUT and WITHIN-GRASP; a
+  // rock too large to grasp would have stopped them open, so GRASPABLE is ruled out. A
+  // failure message from the fingers leaves WITHIN-GRASP and GRASPABLE.
+  FraResult Fra(const AnalysisInput& input) const override {
+    const std::string& rock = Arg(input.call, 0);
+    const FailureReasonRef slide_out = Reason(FailureKind::kOperational, "SLIDE-OUT");
+    const FailureReasonRef within = Reason(FailureKind::kPrecondition, "WITHIN-GRASP", {rock});
+    const FailureReasonRef graspable = Reason(FailureKind::kConstraint, "GRASPABLE", {rock});
+    if (input.failure.source == FailureSource::kPostcondition) {
+      return FraVerdict({slide_out, within}, {},
+                        "the fingers closed on nothing (separation " +
+                            Millimetres(input.world.hand().finger_separation) +
+                            "): nothing too wide was between them");
+    }
+    return FraVerdict({within, graspable}, {}, "the fingers failed: " + input.failure.what);
   }
 
  protected:

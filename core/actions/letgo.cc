@@ -1,6 +1,7 @@
 // LETGO(object, station) (thesis 3.4.1 2c): open the fingers to release the object at the
 // station.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -35,6 +36,12 @@ class Letgo : public ActionRoutines {
     descriptor.located = true;
     descriptor.located_by = name();
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE: fingers that do not open, or still feel something once open, are a failure of
+  // the hand, which no reason of LETGO's model explains.
+  FraResult Fra(const AnalysisInput& input) const override {
+    return FraVerdict({}, {}, "the hand did not let go (" + input.failure.what + ")");
   }
 
  protected:

@@ -3,6 +3,7 @@
 // PICKUP ends with LIFT so that a pick-up really picks the rock up. COLLECT does not use it:
 // TRANSPORT lifts by itself, and 4.6.5 needs TRANSPORT to be the first motion of a held rock.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
 #include "core/actions/jpl_actions.h"
 
@@ -32,6 +33,29 @@ class Lift : public ActionRoutines {
     }
     world->Object(object).known_movable = true;
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE (as TRANSPORT, 4.6.5): on SATURATION, touch still active and the hand not
+  // moved leaves MOVABLE; a hand that moved, COLLISION; no touch, IN-HAND (and MOVABLE: the
+  // rock stayed down). TOLERANCE-EXCEEDED is SERVO-ERROR; no touch once raised is IN-HAND.
+  FraResult Fra(const AnalysisInput& input) const override {
+    const std::string& rock = Arg(input.call, 0);
+    const FailureReasonRef movable = Reason(FailureKind::kConstraint, "MOVABLE", {rock});
+    const FailureReasonRef in_hand = Reason(FailureKind::kPrecondition, "IN-HAND", {rock});
+    if (input.failure.source == FailureSource::kPostcondition) {
+      return FraVerdict({in_hand}, {}, "no touch once raised: the object slipped out");
+    }
+    const PrimitiveReply* reply = FailedReply(input);
+    if (reply == nullptr || !Saturated(*reply)) return ServoOrCollision(input);
+    const bool touch = TouchFelt(reply->arm, tuning());
+    const bool moved = HandMoved(input, tuning());
+    std::vector<FailureReasonRef> possible;
+    if (!touch) possible.push_back(in_hand);
+    if (moved) possible.push_back(Reason(FailureKind::kOperational, "COLLISION"));
+    if (!moved || !touch) possible.push_back(movable);
+    return FraVerdict(possible, {},
+                      std::string("SATURATION; touch sensors ") + (touch ? "active" : "inactive") +
+                          "; the hand " + (moved ? "moved" : "has not moved"));
   }
 
  protected:

@@ -1,4 +1,5 @@
 // LOCATE(object) (thesis 3.4.2 1): the EYE finds the object; FINISH-UP creates its descriptor.
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -19,6 +20,12 @@ class Locate : public ActionRoutines {
   FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& replies,
                           WorldModel* world) const override {
     return RecordLocateReply(call, replies, name(), world);
+  }
+
+  // FRA-ROUTINE: NOT-FOUND is not INACCURACY (which never triggers: 4.6.2); an object out of
+  // view is nothing MEND can correct.
+  FraResult Fra(const AnalysisInput& input) const override {
+    return FraVerdict({}, {}, "the EYE did not find " + Arg(input.call, 0));
   }
 };
 

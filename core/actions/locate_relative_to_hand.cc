@@ -1,6 +1,7 @@
 // LOCATE-RELATIVE-TO-HAND(object) (thesis 3.4.2 2): with the hand brought near the object, the
 // EYE measures the object relative to the hand, avoiding the hand-eye calibration error.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -19,6 +20,15 @@ class LocateRelativeToHand : public ActionRoutines {
   FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& replies,
                           WorldModel* world) const override {
     return RecordLocateReply(call, replies, name(), world);
+  }
+
+  // FRA-ROUTINE: NOT-FOUND means the hand is not near the object: either it is not at the
+  // approach point or that point came from a wrong LOCATION.
+  FraResult Fra(const AnalysisInput& input) const override {
+    const std::string& rock = Arg(input.call, 0);
+    return FraVerdict({Reason(FailureKind::kPrecondition, "HAND-AT-APPROACH-POINT", {rock}),
+                       Reason(FailureKind::kInformation, "LOCATION", {rock})},
+                      {}, "the EYE did not find " + rock + " near the hand");
   }
 
  protected:

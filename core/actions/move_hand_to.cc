@@ -1,5 +1,6 @@
 // MOVE-HAND-TO(frame) (thesis 3.4.1 1b): MOVETO, with nothing in the hand.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -18,6 +19,9 @@ class MoveHandTo : public ActionRoutines {
   }
 
   // FINISH-UP: the default; nothing beyond the ARM's own tolerance check.
+
+  // FRA-ROUTINE: TOLERANCE-EXCEEDED is SERVO-ERROR, SATURATION is COLLISION.
+  FraResult Fra(const AnalysisInput& input) const override { return ServoOrCollision(input); }
 
  protected:
   // INITIATE: "check that there is nothing in the hand".

@@ -1,6 +1,7 @@
 // MOVE-HAND-TO-GRASP(object) (thesis 3.4.1 1a): position the hand so the fingers surround the
 // object; a specialisation of MOVETO whose purpose is known, so failures can be explained.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
 #include "core/actions/jpl_actions.h"
 
@@ -38,6 +39,53 @@ class MoveHandToGrasp : public ActionRoutines {
                                     "a touch sensor is activated after the move");
     }
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE (Fig 4.4, 4.6.1, 4.6.2): SATURATION? no: SERVO-ERROR (LOCATION and
+  // NOT-GRASPABLE unlikely); yes: NEAR-DESTINATION (the grasp frame from belief)? no:
+  // COLLISION; yes: PESV? yes: SERVO-ERROR; no: LOCATION, and NOT-GRASPABLE unless the EYE saw
+  // the rock clearly narrower than the open hand. A touch after the move (FINISH-UP) means the
+  // fingers came down off-centre: SERVO-ERROR with PESV, else LOCATION.
+  FraResult Fra(const AnalysisInput& input) const override {
+    const std::string& rock = Arg(input.call, 0);
+    const FailureReasonRef servo = Reason(FailureKind::kOperational, "SERVO-ERROR");
+    const FailureReasonRef collision = Reason(FailureKind::kOperational, "COLLISION");
+    const FailureReasonRef location = Reason(FailureKind::kInformation, "LOCATION", {rock});
+    const FailureReasonRef graspable = Reason(FailureKind::kConstraint, "GRASPABLE", {rock});
+    const PrimitiveReply* reply = FailedReply(input);
+    const ObjectDescriptor* object = input.world.FindObject(rock);
+    if (reply == nullptr || object == nullptr) return FraVerdict({}, {}, "no move was made");
+    const bool pesv = Pesv(reply->arm, tuning());
+    const std::string error = "position error along the sliding vector " +
+                              Millimetres(PositionErrorAlongSliding(reply->arm));
+    if (input.failure.source == FailureSource::kPostcondition) {
+      if (pesv) return FraVerdict({servo}, {location}, "touch after the move; " + error + ": PESV");
+      return FraVerdict({location}, {servo}, "touch after the move; " + error + ": no PESV");
+    }
+    if (reply->completion == Completion::kNotReachable) {
+      return FraVerdict({}, {}, "NOT-REACHABLE: the grasp frame is out of reach");
+    }
+    if (!Saturated(*reply)) {
+      return FraVerdict({servo}, {location, graspable},
+                        "TOLERANCE-EXCEEDED without SATURATION: SERVO-ERROR");
+    }
+    const Vec3 destination = GraspFrame(*object, tuning()).position;
+    const std::string distance = "hand " +
+                                 Millimetres(Norm(reply->arm.hand.position - destination)) +
+                                 " from the grasp frame";
+    if (!NearDestination(reply->arm, destination, tuning())) {
+      return FraVerdict({collision}, {}, "SATURATION, not NEAR-DESTINATION (" + distance + ")");
+    }
+    if (pesv) {
+      return FraVerdict({servo}, {}, "SATURATION, NEAR-DESTINATION, PESV (" + error + ")");
+    }
+    const std::string why =
+        "SATURATION, NEAR-DESTINATION (" + distance + "), no PESV (" + error + ")";
+    if (object->width < input.world.hand().max_separation - tuning().graspable_margin) {
+      return FraVerdict({location}, {graspable},
+                        why + "; estimated width " + Millimetres(object->width) + " fits the hand");
+    }
+    return FraVerdict({location, graspable}, {}, why);
   }
 
  protected:

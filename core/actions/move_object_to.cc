@@ -1,5 +1,6 @@
 // MOVE-OBJECT-TO(object, frame) (thesis 3.4.1 1e): MOVETO with the object in the hand.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -26,6 +27,24 @@ class MoveObjectTo : public ActionRoutines {
     }
     world->Object(object).known_movable = true;
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE: TOLERANCE-EXCEEDED is SERVO-ERROR; SATURATION is COLLISION, and IN-HAND as
+  // well when the touch sensors no longer feel the object; losing the touch (FINISH-UP) is
+  // IN-HAND.
+  FraResult Fra(const AnalysisInput& input) const override {
+    const FailureReasonRef in_hand =
+        Reason(FailureKind::kPrecondition, "IN-HAND", {Arg(input.call, 0)});
+    if (input.failure.source == FailureSource::kPostcondition) {
+      return FraVerdict({in_hand}, {}, "the touch sensors released during the move");
+    }
+    FraResult result = ServoOrCollision(input);
+    const PrimitiveReply* reply = FailedReply(input);
+    if (reply != nullptr && Saturated(*reply) && !TouchFelt(reply->arm, tuning())) {
+      result.possible.push_back(in_hand);
+      result.rationale += "; no touch: the object may have left the hand";
+    }
+    return result;
   }
 
  protected:

@@ -1,5 +1,6 @@
 // OPEN (Appendix 1): SEPARATE the fingers to their maximum.
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
@@ -22,6 +23,11 @@ class Open : public ActionRoutines {
     if (open.verdict != Verdict::kTrue) return FinishUpResult::Failed("OPEN-HAND", open.why);
     ReleaseHeldObject(world);
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE: OPEN's model has no failure reasons.
+  FraResult Fra(const AnalysisInput& input) const override {
+    return FraVerdict({}, {}, "the fingers did not open (" + input.failure.what + ")");
   }
 
  private:

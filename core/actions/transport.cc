@@ -5,11 +5,15 @@
 #include <cstdio>
 
 #include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
 #include "core/actions/jpl_actions.h"
 
 namespace mend::core {
 namespace {
+
+// TRANSPORT's third primitive lowers the rock onto the station (see Interpret).
+constexpr std::size_t kLoweringPrimitive = 3;
 
 class Transport : public ActionRoutines {
  public:
@@ -50,6 +54,42 @@ class Transport : public ActionRoutines {
     }
     world->Object(object).known_movable = true;
     return FinishUpResult::Ok();
+  }
+
+  // FRA-ROUTINE (4.6.5): on SATURATION, touch sensors still active rule out PROPPED (and a
+  // lost IN-HAND); a hand that has not moved rules out SERVO-ERROR and COLLISION, and a hand
+  // that moved still holding the rock rules out MOVABLE; saturating on the final lowering
+  // leaves an occupied station (NOT-AT) possible. TOLERANCE-EXCEEDED or a placement off the
+  // station is SERVO-ERROR; a rock no longer felt after the move was PROPPED or not IN-HAND.
+  FraResult Fra(const AnalysisInput& input) const override {
+    const std::string& rock = Arg(input.call, 0);
+    const FailureReasonRef servo = Reason(FailureKind::kOperational, "SERVO-ERROR");
+    const FailureReasonRef collision = Reason(FailureKind::kOperational, "COLLISION");
+    const FailureReasonRef propped = Reason(FailureKind::kOperational, "PROPPED", {rock});
+    const FailureReasonRef movable = Reason(FailureKind::kConstraint, "MOVABLE", {rock});
+    const FailureReasonRef in_hand = Reason(FailureKind::kPrecondition, "IN-HAND", {rock});
+    const FailureReasonRef not_at =
+        Reason(FailureKind::kPrecondition, "NOT-AT", {"?r", Arg(input.call, 1)});
+    if (input.failure.source == FailureSource::kPostcondition) {
+      if (input.failure.what.rfind("IN-HAND", 0) == 0) {
+        return FraVerdict({propped, in_hand}, {}, "no touch after the transport");
+      }
+      return FraVerdict({servo}, {}, "placement outside STATION-TOLERANCE-LIMIT");
+    }
+    const PrimitiveReply* reply = FailedReply(input);
+    if (reply == nullptr || !Saturated(*reply)) {
+      return FraVerdict({servo}, {}, "TOLERANCE-EXCEEDED without SATURATION: SERVO-ERROR");
+    }
+    const bool touch = TouchFelt(reply->arm, tuning());
+    const bool moved = HandMoved(input, tuning());
+    std::vector<FailureReasonRef> possible;
+    if (!touch) possible.insert(possible.end(), {propped, in_hand});
+    if (moved) possible.insert(possible.end(), {servo, collision});
+    if (!moved || !touch) possible.push_back(movable);
+    if (input.replies.size() == kLoweringPrimitive) possible.push_back(not_at);
+    return FraVerdict(possible, {},
+                      std::string("SATURATION; touch sensors ") + (touch ? "active" : "inactive") +
+                          "; the hand " + (moved ? "moved" : "has not moved"));
   }
 
  protected:

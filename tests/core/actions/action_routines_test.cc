@@ -158,14 +158,13 @@ TEST_F(ActionRoutinesTest, OpenReleasesWhatTheHandHeld) {
   EXPECT_EQ(world_.FindObject("ROCK1")->location, (Vec3{0.4, 0.1, 0.02}));
 }
 
-TEST_F(ActionRoutinesTest, FraAndMoaSlotsExistButAreNotImplementedYet) {
+TEST_F(ActionRoutinesTest, EveryActionHasAnFraRoutineAndMoaSlotsAwaitTheirIssue) {
   const NodeFailure failure{FailureSource::kCompletionMessage, Completion::kSaturation, "", ""};
   const AnalysisInput input{{"MOVE-HAND-TO-GRASP", {"ROCK1"}, ""}, failure, {}, world_};
   for (const std::string& name : library_.Names()) {
-    EXPECT_FALSE(Routines(name).Fra(input).implemented) << name;
+    EXPECT_TRUE(Routines(name).Fra(input).implemented) << name;
     EXPECT_FALSE(Routines(name).Moa(input).implemented) << name;
   }
-  EXPECT_EQ(Routines("GRASP").Fra(input).rationale, "FRA-ROUTINE of GRASP not implemented yet");
 }
 
 TEST_F(ActionRoutinesTest, GraspableIsFalseForAnObjectWiderThanTheHandOpens) {

@@ -1,0 +1,68 @@
+// The tests the FRA-ROUTINEs make on the manifestation of a failure (thesis 4.5, Fig 4.4):
+// SATURATION, NEAR-DESTINATION, PESV, touch, "the hand has not moved". Each reads feedback
+// (the failed node's primitive replies) and belief (the world model) only, never truth.
+#ifndef MEND_CORE_ACTIONS_FRA_TESTS_H_
+#define MEND_CORE_ACTIONS_FRA_TESTS_H_
+
+#include <string>
+#include <vector>
+
+#include "core/actions/action_routines.h"
+#include "core/actions/action_tuning.h"
+#include "core/operative/vec3.h"
+
+namespace mend::core {
+
+//----------------------------------------------------------------------------------------------
+// Verdicts
+
+// A failure reason of the failed call, instantiated: Reason(kOperational, "SERVO-ERROR"),
+// Reason(kInformation, "LOCATION", {"ROCK1"}).
+FailureReasonRef Reason(FailureKind kind, std::string name, std::vector<std::string> args = {});
+
+// An implemented FRA-ROUTINE's answer: `possible` stay in the failure tree, `unlikely` are
+// pruned as unlikely (Fig 4.4's comments), every other reason of the action is ruled out by
+// the manifestation.
+FraResult FraVerdict(std::vector<FailureReasonRef> possible, std::vector<FailureReasonRef> unlikely,
+                     std::string rationale);
+
+// The FRA-ROUTINE of a plain MOVETO specialisation (MOVE-HAND-TO, APPROACH): TOLERANCE-EXCEEDED
+// without SATURATION is SERVO-ERROR, SATURATION is COLLISION (thesis 4.6.1: saturation is the
+// collision sensor), NOT-REACHABLE and FINISH-UP failures nothing of the model; `unlikely`
+// is reported as unlikely with either.
+FraResult ServoOrCollision(const AnalysisInput& input, std::vector<FailureReasonRef> unlikely = {});
+
+//----------------------------------------------------------------------------------------------
+// Feedback tests
+
+// The failed primitive's reply: the last of `replies`, or null when none was sent.
+const PrimitiveReply* FailedReply(const AnalysisInput& input);
+
+// SATURATION: the ARM answered SATURATION or named an actuator that sat at its force limit.
+bool Saturated(const PrimitiveReply& reply);
+
+// The position error (hand minus planned, both from the ARM's feedback) projected on the
+// planned sliding vector (m).
+double PositionErrorAlongSliding(const ArmFeedback& feedback);
+
+// PESV: |PositionErrorAlongSliding| > tuning.pesv_tolerance.
+bool Pesv(const ArmFeedback& feedback, const ActionTuning& tuning);
+
+// NEAR-DESTINATION: the hand within tuning.near_destination_tolerance of `destination`.
+bool NearDestination(const ArmFeedback& feedback, const Vec3& destination,
+                     const ActionTuning& tuning);
+
+// A touch sensor reading above tuning.touch_threshold.
+bool TouchFelt(const ArmFeedback& feedback, const ActionTuning& tuning);
+
+// Whether the hand moved during the failed primitive by more than tuning.unmoved_tolerance:
+// compared with the hand at the end of the action's previous ARM primitive or, for its first,
+// in height with GRASP-HEIGHT (the carrying actions start where GRASP left the hand).
+bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning);
+
+// "12.0 mm".
+std::string Millimetres(double metres);
+
+}  // namespace mend::core
+
+#endif  // MEND_CORE_ACTIONS_FRA_TESTS_H_

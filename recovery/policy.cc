@@ -1,0 +1,57 @@
+#include "recovery/policy.h"
+
+#include <utility>
+
+namespace mend::recovery {
+namespace {
+
+// Policy `none`: achieves false preconditions as core does, aborts at the first failure.
+class NoneRecoveryHandler : public RecordingRecoveryHandler {
+ public:
+  core::RecoveryDecision Recover(core::RecoveryContext& context) override {
+    RecoveryEpisode episode = StartEpisode(context);
+    episode.decision = RecoveryEpisode::Decision::kAborted;
+    episode.why = "policy none: abort at the first failure";
+    Record(episode);
+    return core::RecoveryDecision::Abort(
+        core::AbortReport(context, "Policy none: no recovery attempted; human aid requested."));
+  }
+};
+
+constexpr std::pair<Policy, std::string_view> kPolicies[] = {{Policy::kNone, "none"},
+                                                             {Policy::kFra, "fra"}};
+
+}  // namespace
+
+std::string_view PolicyName(Policy policy) {
+  for (const auto& [value, name] : kPolicies) {
+    if (value == policy) return name;
+  }
+  return "none";
+}
+
+std::optional<Policy> ParsePolicy(std::string_view name) {
+  for (const auto& [value, spelled] : kPolicies) {
+    if (spelled == name) return value;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> PolicyNames() {
+  std::vector<std::string> names;
+  for (const auto& [value, name] : kPolicies) names.emplace_back(name);
+  return names;
+}
+
+std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(Policy policy,
+                                                              const PolicyOptions& options) {
+  switch (policy) {
+    case Policy::kNone:
+      return std::make_unique<NoneRecoveryHandler>();
+    case Policy::kFra:
+      return std::make_unique<FraRecoveryHandler>(options.fra);
+  }
+  return std::make_unique<NoneRecoveryHandler>();
+}
+
+}  // namespace mend::recovery

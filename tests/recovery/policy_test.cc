@@ -1,0 +1,63 @@
+// Tests for recovery/policy.cc.
+#include "recovery/policy.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/recovery/recovery_test_support.h"
+
+namespace mend::recovery {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+TEST(PolicyTest, NamesParseBack) {
+  EXPECT_THAT(PolicyNames(), ElementsAre("none", "fra"));
+  for (const std::string& name : PolicyNames()) {
+    ASSERT_TRUE(ParsePolicy(name).has_value()) << name;
+    EXPECT_EQ(PolicyName(*ParsePolicy(name)), name);
+  }
+  EXPECT_FALSE(ParsePolicy("FRA").has_value());
+  EXPECT_FALSE(ParsePolicy("moa").has_value());
+}
+
+TEST(PolicyTest, FraHandlerCarriesTheBudget) {
+  PolicyOptions options;
+  options.fra.max_patches = 7;
+  const std::unique_ptr<RecordingRecoveryHandler> handler =
+      MakeRecoveryHandler(Policy::kFra, options);
+  const auto* fra = dynamic_cast<const FraRecoveryHandler*>(handler.get());
+  ASSERT_NE(fra, nullptr);
+  EXPECT_EQ(fra->options().max_patches, 7);
+}
+
+TEST(PolicyTest, NoneAbortsAtTheFirstFailure) {
+  test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kNone);
+  const test::ScenarioRequest request = test::SetUpScenario("operational", &scene);
+  const core::RunResult result = scene.Run(request.plan, request.args);
+  EXPECT_EQ(result.status, core::RunStatus::kAborted);
+  EXPECT_EQ(StatusOf(result, scene.episodes()), TrialStatus::kAborted);
+  ASSERT_EQ(scene.episodes().size(), 1u);
+  EXPECT_EQ(scene.episodes()[0].decision, RecoveryEpisode::Decision::kAborted);
+  EXPECT_EQ(scene.episodes()[0].failed_action, "MOVE-HAND-TO-GRASP(ROCK1)");
+  EXPECT_EQ(DecisionName(scene.episodes()[0].decision), "aborted");
+  EXPECT_THAT(result.report, HasSubstr("Policy none: no recovery attempted"));
+}
+
+TEST(PolicyTest, StatusNamesAreTheRecordSpellings) {
+  EXPECT_EQ(TrialStatusName(TrialStatus::kSuccess), "success");
+  EXPECT_EQ(TrialStatusName(TrialStatus::kHumanAid), "human_aid");
+  EXPECT_EQ(TrialStatusName(TrialStatus::kAborted), "aborted");
+  EXPECT_EQ(TrialStatusName(TrialStatus::kBudgetExhausted), "budget_exhausted");
+  core::RunResult achieved;
+  achieved.status = core::RunStatus::kAchieved;
+  EXPECT_EQ(StatusOf(achieved, {}), TrialStatus::kSuccess);
+  core::RunResult limit;  // the executive's own node limit: no episode for its node
+  limit.status = core::RunStatus::kAborted;
+  limit.failed_node = 9;
+  EXPECT_EQ(StatusOf(limit, {RecoveryEpisode{}}), TrialStatus::kAborted);
+}
+
+}  // namespace
+}  // namespace mend::recovery
