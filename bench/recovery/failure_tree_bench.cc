@@ -52,7 +52,7 @@ const Snapshot& ScenarioFailure(int index) {
       CapturingHandler handler;
       core::Executive executive(Knowledge(), scene.actions, scene.faulty_arm, scene.faulty_eye,
                                 handler);
-      executive.Run({request.plan, request.args, scene.world.StationDescriptors(), {}});
+      executive.Run({request.plan, request.args, scene.world.StationDescriptors(), {}, {}});
       if (!handler.last) throw std::runtime_error("scenario " + name + " did not fail");
       all.push_back(*handler.last);
     }

@@ -188,7 +188,7 @@ TEST(FraRecoveryHandlerTest, ResetRestoresTheBudgetAndForgetsEpisodes) {
   test::RecoveryScene& scene = s.scene;
   core::Executive executive(test::ShippedKnowledge(), scene.actions, scene.faulty_arm,
                             scene.faulty_eye, handler);
-  executive.Run(core::PlanRequest{"PICKUP", {"ROCK1"}, scene.world.StationDescriptors(), {}});
+  executive.Run(core::PlanRequest{"PICKUP", {"ROCK1"}, scene.world.StationDescriptors(), {}, {}});
   EXPECT_EQ(handler.patches(), 1);
   EXPECT_EQ(handler.episodes().size(), 1u);
   handler.Reset();
