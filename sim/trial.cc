@@ -22,7 +22,7 @@ uint64_t StreamSeed(uint64_t trial_seed, uint64_t stream) {
 }
 
 TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge,
-                     const core::ActionLibrary& actions, core::RecoveryHandler& recovery,
+                     core::RecoveryHandler& recovery,
                      const std::vector<core::ExecutiveObserver*>& observers,
                      const StepHook& step_hook) {
   World world(config.scene);
@@ -49,6 +49,12 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   MujocoArm arm(&world, &arm_errors, config.arm);
   MujocoEye eye(&world, &arm, &camera_error, config.eye);
 
+  // the robot knows where its head is: the midpoint of the stereo pair, nominal calibration
+  core::ActionTuning tuning = config.tuning;
+  const double* left = world.data()->cam_xpos + 3 * world.index().eye_left;
+  const double* right = world.data()->cam_xpos + 3 * world.index().eye_right;
+  for (int i = 0; i < 3; ++i) tuning.eye_position[i] = 0.5 * (left[i] + right[i]);
+  const core::ActionLibrary actions = core::ActionLibrary::Jpl(tuning);
   core::Executive executive(knowledge, actions, arm, eye, recovery, config.executive);
   for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
   core::PlanRequest request{

@@ -36,6 +36,7 @@ struct TrialConfig {
   ArmConfig arm;
   EyeConfig eye;
   core::ExecutiveOptions executive;
+  core::ActionTuning tuning;  // its eye_position is set from the model's head cameras
 
   // Injected errors (scenarios): they dominate whatever the seed draws.
   std::map<int, std::array<double, kArm>> servo_injections;  // MOVETO number -> offset
@@ -56,10 +57,11 @@ struct TrialResult {
 // Called after every physics step (e.g. to record video); may be empty.
 using StepHook = std::function<void(World&)>;
 
-// Runs one trial. Throws ModelError for a scene that does not load or lacks a named element;
-// task failures are data in the result, never exceptions.
+// Runs one trial with the JPL action library built from `config.tuning`. Throws ModelError for a
+// scene that does not load or lacks a named element; task failures are data in the result, never
+// exceptions.
 TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge,
-                     const core::ActionLibrary& actions, core::RecoveryHandler& recovery,
+                     core::RecoveryHandler& recovery,
                      const std::vector<core::ExecutiveObserver*>& observers,
                      const StepHook& step_hook = {});
 

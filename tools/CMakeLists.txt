@@ -3,16 +3,20 @@ add_library(mend_cli
   atomic_file.cc
   cmd_check.cc
   cmd_run.cc
+  cmd_scenario.cc
   cmd_eye_eval.cc
   cmd_selftest.cc
   cmd_snapshot.cc
   data_dir.cc
+  recovery_json.cc
+  recovery_text.cc
   trace_json.cc
   trace_text.cc
+  trial_runner.cc
   trial_video.cc
 )
 target_include_directories(mend_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mend_cli PUBLIC mend_sim mend_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mend_cli PUBLIC mend_sim mend_recovery mend_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mend_cli PRIVATE MEND_SOURCE_DATA_DIR="${MEND_SOURCE_DATA_DIR}")
 
 add_executable(mend main.cc)

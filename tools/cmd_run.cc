@@ -5,14 +5,12 @@
 #include <memory>
 #include <optional>
 
-#include "core/exec/recovery_handler.h"
 #include "core/exec/trace_printer.h"
 #include "core/knowledge_loader.h"
 #include "tools/atomic_file.h"
 #include "tools/data_dir.h"
 #include "tools/global_options.h"
-#include "tools/trace_json.h"
-#include "tools/trace_text.h"
+#include "tools/trial_runner.h"
 #include "tools/trial_video.h"
 
 namespace mend::tools {
@@ -28,6 +26,8 @@ struct RunOptions {
   bool trace = false;
   std::string json;
   std::string video;
+  std::string policy = "fra";
+  int budget = 3;
 };
 
 // The scene a plan runs in when --scene is not given: one with stations when it needs them.
@@ -53,20 +53,8 @@ std::optional<core::Knowledge> LoadKnowledge(const std::filesystem::path& data_d
   return std::move(*knowledge.value);
 }
 
-void PrintResult(const sim::TrialResult& result) {
-  std::cout << FormatTrace(result.trace);
-  std::cout << "status: " << core::RunStatusName(result.run.status) << ": " << result.run.report
-            << "\n";
-  std::printf("primitives sent: %d, nodes executed: %d, simulated time: %.1f s\n",
-              result.run.primitives_sent, result.run.nodes_executed, result.simulated_seconds);
-  if (!result.fault.empty()) std::cout << "simulation fault: " << result.fault << "\n";
-  if (result.score.scored) {
-    std::cout << "ground truth (scoring only): " << result.score.goal << ": "
-              << (result.score.success ? "yes" : "no") << " (" << result.score.verdict << ")\n";
-  }
-}
-
 int RunPlan(const GlobalOptions& global, const RunOptions& options) {
+  const recovery::Policy policy = PolicyFromFlag(options.policy);
   const auto data_dir = FindDataDir(global.data_dir);
   std::optional<core::Knowledge> knowledge = LoadKnowledge(data_dir, options);
   if (!knowledge) return kExitBadInput;
@@ -79,8 +67,6 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   config.args = options.args;
   config.seed = options.seed;
 
-  core::ActionLibrary actions = core::ActionLibrary::Jpl();
-  core::AbortRecoveryHandler recovery;  // recovery/ replaces it (failure reason analysis)
   core::TracePrinter printer(std::cout);
   std::vector<core::ExecutiveObserver*> observers;
   if (options.trace) observers.push_back(&printer);
@@ -90,7 +76,10 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
     video = std::make_unique<TrialVideo>(options.video);
     hook = [&](sim::World& world) { video->OnStep(world); };
   }
-  sim::TrialResult result = sim::RunTrial(config, *knowledge, actions, recovery, observers, hook);
+  recovery::PolicyOptions policy_options;
+  policy_options.fra.max_patches = options.budget;
+  const PolicyRun run = RunWithPolicy(config, *knowledge, policy, policy_options, observers, hook);
+  const sim::TrialResult& result = run.result;
   if (video) video->Finish();
   if (result.run.status == core::RunStatus::kBadInput) {
     for (const core::Diagnostic& d : result.run.diagnostics) {
@@ -98,9 +87,9 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
     }
     return kExitBadInput;
   }
-  PrintResult(result);
+  std::cout << FormatPolicyRun(run);
   if (!options.json.empty()) {
-    WriteFileAtomically(options.json, TrialToJson(config, result).dump(2) + "\n");
+    WriteFileAtomically(options.json, PolicyRunToJson(config, run).dump(2) + "\n");
     std::cout << "wrote " << options.json << "\n";
   }
   if (video) std::cout << "wrote " << options.video << " (" << video->frames() << " frames)\n";
@@ -116,6 +105,8 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
       "Execute one plan with MEND in physics and print the final execution trace.\n"
       "Example: mend run --plan PICKUP --args ROCK1 --seed 1 --json out.json\n"
       "         mend run --plan COLLECT --args ROCK1 STATION1 --trace\n"
+      "Failures go to the recovery policy (--policy): none aborts at the first failure; fra "
+      "(the default) runs failure reason analysis and the PLAN-PATCHER.\n"
       "Exit codes: 0 task achieved, 3 aborted / human aid needed, 2 bad input, 1 internal.");
   command->add_option("--plan", options->plan, "Plan (or action) to run, e.g. PICKUP")->required();
   command->add_option("--args", options->args, "Constant arguments, e.g. ROCK1 STATION1");
@@ -133,6 +124,11 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
   command->add_option("--json", options->json, "Write the final trace and status as JSON");
   command->add_option("--video", options->video,
                       "Record the trial from the overview camera (.avi, MJPG)");
+  command->add_option("--policy", options->policy, "Recovery policy: none or fra")
+      ->capture_default_str();
+  command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   command->callback([=] { *exit_code = RunPlan(*global, *options); });
 }
 

@@ -10,6 +10,7 @@
 #include "tools/cmd_check.h"
 #include "tools/cmd_eye_eval.h"
 #include "tools/cmd_run.h"
+#include "tools/cmd_scenario.h"
 #include "tools/cmd_selftest.h"
 #include "tools/cmd_snapshot.h"
 #include "tools/data_dir.h"
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   AddSelftestCommand(&app, &global, &exit_code);
   AddCheckCommand(&app, &global, &exit_code);
   AddRunCommand(&app, &global, &exit_code);
+  AddScenarioCommand(&app, &global, &exit_code);
   AddEyeEvalCommand(&app, &global, &exit_code);
   AddSnapshotCommand(&app, &global, &exit_code);
   try {

@@ -3,6 +3,8 @@
 #ifndef MEND_CORE_ACTIONS_ACTION_TUNING_H_
 #define MEND_CORE_ACTIONS_ACTION_TUNING_H_
 
+#include "core/operative/vec3.h"
+
 namespace mend::core {
 
 struct ActionTuning {
@@ -17,8 +19,16 @@ struct ActionTuning {
   double within_grasp_tolerance = 0.02;
   // The grasp point is at least this above the object's support level (m).
   double grasp_above_support = 0.012;
-  // APPROACH: the hand this far above the object's top (m) (3.4.1 1c).
+  // MOVE-HAND-TO-GRASP's via point: the hand this far above the object's top before it
+  // descends (m) (3.4.1 1c).
   double approach_height = 0.08;
+  // APPROACH (before LOCATE-RELATIVE-TO-HAND) puts the hand this far above the object's top
+  // and this far beyond it as seen from the stereo head, so the hand does not hide the
+  // object from the cameras (m). The head's place is robot knowledge: the trial sets it from
+  // the model's nominal calibration.
+  double look_height = 0.15;
+  double look_beyond = 0.08;
+  Vec3 eye_position{0.05, 0.35, 1.2};
   // HAND-AT-APPROACH-POINT and the IN-CONTACT station check: within this (m).
   double at_point_tolerance = 0.02;
   // TRANSPORT carries the object this far above the station top and its own height (m).

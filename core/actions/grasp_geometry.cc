@@ -20,9 +20,19 @@ HandFrame GraspFrame(const ObjectDescriptor& object, const ActionTuning& tuning)
   return frame;
 }
 
-HandFrame ApproachFrame(const ObjectDescriptor& object, const ActionTuning& tuning) {
+HandFrame AboveFrame(const ObjectDescriptor& object, const ActionTuning& tuning) {
   HandFrame frame = GraspFrame(object, tuning);
   frame.position[2] = object.support_level + object.height + tuning.approach_height;
+  return frame;
+}
+
+HandFrame ApproachFrame(const ObjectDescriptor& object, const ActionTuning& tuning) {
+  HandFrame frame = GraspFrame(object, tuning);
+  Vec3 away = object.location - tuning.eye_position;
+  away[2] = 0;
+  const double distance = Norm(away);
+  if (distance > 1e-6) frame.position = frame.position + (tuning.look_beyond / distance) * away;
+  frame.position[2] = object.support_level + object.height + tuning.look_height;
   return frame;
 }
 

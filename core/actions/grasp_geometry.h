@@ -18,6 +18,10 @@ Vec3 HorizontalUnit(const Vec3& v, const Vec3& fallback);
 HandFrame GraspFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
 
 // APPROACH's frame: the grasp frame raised to tuning.approach_height above the object's top.
+HandFrame AboveFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
+
+// APPROACH's frame, the approach point of LOCATE-RELATIVE-TO-HAND (3.4.2): above the object
+// by `look_height` and `look_beyond` further from the stereo head, fingers pointing down.
 HandFrame ApproachFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
 
 // TRANSPORT's final frame: above the station's centre at the height that puts the held

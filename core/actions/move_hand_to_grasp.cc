@@ -22,7 +22,7 @@ class MoveHandToGrasp : public ActionRoutines {
     const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
     if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
     Interpretation result;
-    const HandFrame via = ApproachFrame(*object, tuning());
+    const HandFrame via = AboveFrame(*object, tuning());
     if (Norm(world.hand().frame.position - via.position) > tuning().at_point_tolerance) {
       result.primitives.push_back(Primitive::MoveTo(via));
     }

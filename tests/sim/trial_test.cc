@@ -29,11 +29,10 @@ class TrialTest : public ::testing::Test {
     config.plan = plan;
     config.args = args;
     config.seed = seed;
-    return RunTrial(config, *knowledge_, actions_, recovery_, {});
+    return RunTrial(config, *knowledge_, recovery_, {});
   }
 
   static core::Knowledge* knowledge_;
-  core::ActionLibrary actions_ = core::ActionLibrary::Jpl();
   core::AbortRecoveryHandler recovery_;
 };
 core::Knowledge* TrialTest::knowledge_ = nullptr;
@@ -61,7 +60,8 @@ TEST_F(TrialTest, PickupIsAchievedAndTheRockIsReallyLifted) {
 TEST_F(TrialTest, CollectPlacesTheRockOnEachStationWithinItsTolerance) {
   for (const char* station : {"STATION1", "STATION2"}) {
     TrialResult result = Run("collect.xml", "COLLECT", {"ROCK1", station});
-    EXPECT_EQ(result.run.status, core::RunStatus::kAchieved) << station << ": " << result.run.report;
+    EXPECT_EQ(result.run.status, core::RunStatus::kAchieved)
+        << station << ": " << result.run.report;
     EXPECT_TRUE(result.score.success) << station << ": " << result.score.verdict;
     EXPECT_THAT(result.score.verdict, HasSubstr("resting on it, released"));
   }
@@ -93,8 +93,8 @@ TEST_F(TrialTest, SameSeedSameTrial) {
   config.seed = 11;
   config.arm_errors.servo_probability = 0.5;
   config.arm_errors.pot_sigma.fill(0.002);
-  TrialResult a = RunTrial(config, *knowledge_, actions_, recovery_, {});
-  TrialResult b = RunTrial(config, *knowledge_, actions_, recovery_, {});
+  TrialResult a = RunTrial(config, *knowledge_, recovery_, {});
+  TrialResult b = RunTrial(config, *knowledge_, recovery_, {});
   ASSERT_EQ(a.trace.nodes().size(), b.trace.nodes().size());
   for (size_t i = 0; i < a.trace.nodes().size(); ++i) {
     EXPECT_EQ(a.trace.nodes()[i].messages, b.trace.nodes()[i].messages) << "node " << i;

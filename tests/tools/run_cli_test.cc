@@ -19,7 +19,8 @@ class RunCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("mend_run_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("mend_run_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -38,9 +39,13 @@ TEST_F(RunCliTest, PickupInPhysicsExitsZeroAndWritesTheTrace) {
   auto result = RunMend("run --plan PICKUP --args ROCK1 --seed 1 --json " + json.string());
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("NODE-D  GRASP(ROCK1)"));
-  EXPECT_THAT(result.output, HasSubstr("status: ACHIEVED"));
+  EXPECT_THAT(result.output, HasSubstr("MEND: PICKUP(ROCK1) achieved"));
+  EXPECT_THAT(result.output, HasSubstr("status: success (policy fra"));
   nlohmann::json record = ReadJson(json);
-  EXPECT_EQ(record["status"], "ACHIEVED");
+  EXPECT_EQ(record["status"], "success");
+  EXPECT_EQ(record["mend_status"], "ACHIEVED");
+  EXPECT_EQ(record["policy"], "fra");
+  EXPECT_TRUE(record["episodes"].empty());
   EXPECT_EQ(record["seed"], 1);
   ASSERT_EQ(record["trace"]["nodes"].size(), 5u);
   EXPECT_EQ(record["trace"]["nodes"][3]["action"], "GRASP");
@@ -68,6 +73,17 @@ TEST_F(RunCliTest, AbortedPlanExitsThree) {
   auto result = RunMend("run --plan PICKUP --args ROCK1 --scene mjcf/clutter.xml");
   EXPECT_EQ(result.exit_code, 3) << result.output;
   EXPECT_THAT(result.output, HasSubstr("completion message SATURATION"));
+}
+
+TEST_F(RunCliTest, PolicyNoneAbortsWherePolicyFraRecovers) {
+  // the same wrong LOCATION twice: with recovery it is explained and patched
+  auto none = RunMend("run --plan PICKUP --args ROCK1 --scene mjcf/hidden_stone.xml --policy none");
+  EXPECT_EQ(none.exit_code, 3) << none.output;
+  EXPECT_THAT(none.output, HasSubstr("status: aborted (policy none"));
+  auto fra = RunMend("run --plan PICKUP --args ROCK1 --scene mjcf/hidden_stone.xml");
+  EXPECT_EQ(fra.exit_code, 3) << fra.output;
+  EXPECT_THAT(fra.output, HasSubstr("patch: APPROACH(ROCK1); LOCATE-RELATIVE-TO-HAND(ROCK1)"));
+  EXPECT_THAT(fra.output, HasSubstr("status: human_aid (policy fra"));
 }
 
 TEST_F(RunCliTest, MisspelledPlanIsBadInputWithASuggestion) {
