@@ -6,6 +6,7 @@ namespace mend::tools {
 
 std::string FormatTrace(const core::ExecutionTrace& trace) {
   std::string text = "execution trace of " + trace.plan() + ":\n";
+  const std::string* previous_note = nullptr;
   for (const core::TraceNode& node : trace.nodes()) {
     std::string call = node.call.action;
     if (!node.call.args.empty()) {
@@ -19,7 +20,11 @@ std::string FormatTrace(const core::ExecutionTrace& trace) {
                   std::string(core::NodeOriginName(node.origin)).c_str(),
                   std::string(core::NodeStatusName(node.status)).c_str());
     text += line;
-    if (!node.note.empty()) text += "  (" + node.note + ")";
+    // a patch's nodes share one note: print it once, at the first of them
+    if (!node.note.empty() && (previous_note == nullptr || *previous_note != node.note)) {
+      text += "  (" + node.note + ")";
+    }
+    previous_note = &node.note;
     if (!node.unverified.empty()) {
       text += "  unverified:";
       for (const core::UnverifiedMark& mark : node.unverified) {
