@@ -8,6 +8,9 @@ add_library(mend_recovery
   fra_recovery_handler.cc
   policy.cc
   recovery_episode.cc
+  test_matrix.cc
+  test_selection.cc
+  test_policy.cc
 )
 target_link_libraries(mend_recovery PUBLIC mend_core)
 

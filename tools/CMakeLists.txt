@@ -7,6 +7,7 @@ add_library(mend_cli
   cmd_eye_eval.cc
   cmd_selftest.cc
   cmd_snapshot.cc
+  cmd_tests_min.cc
   data_dir.cc
   recovery_json.cc
   recovery_text.cc

@@ -13,6 +13,7 @@
 #include "tools/cmd_scenario.h"
 #include "tools/cmd_selftest.h"
 #include "tools/cmd_snapshot.h"
+#include "tools/cmd_tests_min.h"
 #include "tools/data_dir.h"
 #include "tools/global_options.h"
 
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   AddScenarioCommand(&app, &global, &exit_code);
   AddEyeEvalCommand(&app, &global, &exit_code);
   AddSnapshotCommand(&app, &global, &exit_code);
+  AddTestsMinCommand(&app, &global, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,3 +5,6 @@ foreach(suite failure_tree failure_tree_builder explanation plan_patcher failure
     SOURCES ${suite}_test.cc
     LIBS mend_recovery mend_core_testing)
 endforeach()
+mend_add_test(recovery_test_matrix_test SOURCES test_matrix_test.cc LIBS mend_recovery)
+mend_add_test(recovery_test_selection_test SOURCES test_selection_test.cc LIBS mend_recovery)
+mend_add_test(recovery_test_policy_test SOURCES test_policy_test.cc LIBS mend_recovery)

@@ -1,0 +1,124 @@
+// Tests for tools/cmd_tests_min.cc, through the binary.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/tools/cli_runner.h"
+
+namespace mend::tools {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::RunMend;
+
+const std::string kShipped =
+    std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/mhtg_tests.csv";
+
+std::string TempDir() {
+  auto dir =
+      std::filesystem::temp_directory_path() / ("mend_tests_min_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string WriteCsv(const std::string& name, const std::string& text) {
+  std::string path = TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST(TestsMinCliTest, ShippedMatrixPrintsItsMinimumTestSetAndPolicy) {
+  auto result = RunMend("tests-min '" + kShipped + "'");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("6 outcomes, 5 tests\n"
+                                       "sufficient: no; 4 pair(s) no test separates:\n"
+                                       "  LEFT-TOUCH / RIGHT-TOUCH\n"));
+  EXPECT_THAT(result.output,
+              HasSubstr("minimum test set (separates every separable pair): 2 test(s), proven "
+                        "optimal\n  HAND-ON-OBJECT\n  PALM-ON-OBJECT\n"));
+  EXPECT_THAT(result.output, HasSubstr("under uniform priors: 1.5):\nHAND-ON-OBJECT?\n"));
+}
+
+TEST(TestsMinCliTest, JsonHasTheIssueKeys) {
+  std::string json_path = TempDir() + "/out/tm.json";
+  auto result = RunMend("tests-min '" + kShipped + "' --json '" + json_path + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  nlohmann::json json = ReadJson(json_path);
+  EXPECT_EQ(json["sufficient"], false);
+  EXPECT_EQ(json["unseparated_pair"], nlohmann::json({"LEFT-TOUCH", "RIGHT-TOUCH"}));
+  EXPECT_EQ(json["min_tests"], nlohmann::json({"HAND-ON-OBJECT", "PALM-ON-OBJECT"}));
+  EXPECT_EQ(json["min_size"], 2);
+  EXPECT_EQ(json["optimal"], true);
+  EXPECT_EQ(json["policy"]["expected_cost"], 1.5);
+  EXPECT_EQ(json["policy"]["tree"]["test"], "HAND-ON-OBJECT");
+  EXPECT_EQ(json["policy"]["tree"]["if_false"]["if_true"]["outcomes"],
+            nlohmann::json({"PALM-TOUCH"}));
+}
+
+TEST(TestsMinCliTest, CostsAndPriorsChangeTheAnswer) {
+  std::string csv = WriteCsv("costs.csv",
+                             "test,A,B,C,cost\n"
+                             "IS-A,1,-1,-1,5\n"
+                             "IS-B,-1,1,-1,5\n"
+                             "IS-C,-1,-1,1,1\n"
+                             "A-NOT-B,1,-1,0,1\n"
+                             "prior,0.1,0.2,0.7,\n");
+  std::string json_path = TempDir() + "/costs.json";
+  auto result = RunMend("tests-min '" + csv + "' --costs --priors --json '" + json_path + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("sufficient: yes"));
+  EXPECT_THAT(result.output, HasSubstr("2 test(s), total cost 2, proven optimal\n"
+                                       "  IS-C\n  A-NOT-B\n"));
+  nlohmann::json json = ReadJson(json_path);
+  EXPECT_EQ(json["unseparated_pair"], nullptr);
+  EXPECT_EQ(json["min_tests"], nlohmann::json({"IS-C", "A-NOT-B"}));
+  EXPECT_DOUBLE_EQ(json["policy"]["expected_cost"].get<double>(), 1.3);
+  EXPECT_EQ(json["policy"]["tree"]["test"], "IS-C");
+}
+
+TEST(TestsMinCliTest, GreedyStatesItsGuarantee) {
+  auto result = RunMend("tests-min '" + kShipped + "' --greedy");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("greedy test set (separates every separable pair): 2 "
+                                       "test(s), proven optimal (greedy: within 1 + 2 ln n of "
+                                       "the optimum)\n"));
+}
+
+TEST(TestsMinCliTest, RaggedRowIsBadInputWithLineAndColumn) {
+  std::string csv = WriteCsv("ragged.csv", "test,A,B\nT1,1,-1\nT2,1\n");
+  auto result = RunMend("tests-min '" + csv + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.output, HasSubstr(csv + ":3:5: error: row has 2 cells, the header has 3"));
+}
+
+TEST(TestsMinCliTest, BadEntryIsBadInputWithLineAndColumn) {
+  std::string csv = WriteCsv("entry.csv", "test,A,B\nT1,1,2\n");
+  auto result = RunMend("tests-min '" + csv + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.output,
+              HasSubstr(csv + ":2:6: error: entry '2' for test 'T1' is not 1, -1 or 0"));
+}
+
+TEST(TestsMinCliTest, CostsWithoutCostColumnAndMissingFileAreBadInput) {
+  auto costs = RunMend("tests-min '" + kShipped + "' --costs");
+  EXPECT_EQ(costs.exit_code, 2);
+  EXPECT_THAT(costs.output, HasSubstr("--costs given, but the file has no 'cost' column"));
+  auto priors = RunMend("tests-min '" + kShipped + "' --priors");
+  EXPECT_EQ(priors.exit_code, 2);
+  EXPECT_THAT(priors.output, HasSubstr("--priors given, but the file has no 'prior' row"));
+  auto missing = RunMend("tests-min /nonexistent/m.csv");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.output, HasSubstr("/nonexistent/m.csv: error: cannot open test matrix"));
+}
+
+}  // namespace
+}  // namespace mend::tools
