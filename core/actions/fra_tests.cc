@@ -79,4 +79,14 @@ std::string Millimetres(double metres) {
   return buffer;
 }
 
+std::string HeldMotion::Describe() const {
+  return std::string("SATURATION; touch sensors ") + (touch ? "active" : "inactive") +
+         "; the hand " + (moved ? "moved" : "has not moved");
+}
+
+HeldMotion ReadHeldMotion(const PrimitiveReply& reply, const AnalysisInput& input,
+                          const ActionTuning& tuning) {
+  return {TouchFelt(reply.arm, tuning), HandMoved(input, tuning)};
+}
+
 }  // namespace mend::core

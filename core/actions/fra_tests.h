@@ -60,6 +60,19 @@ bool TouchFelt(const ArmFeedback& feedback, const ActionTuning& tuning);
 // in height with GRASP-HEIGHT (the carrying actions start where GRASP left the hand).
 bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning);
 
+// What a saturated motion of a held object (TRANSPORT, LIFT: 4.6.5) shows: whether the
+// object is still felt and whether the hand moved.
+struct HeldMotion {
+  bool touch = false;
+  bool moved = false;
+  // "SATURATION; touch sensors active; the hand has not moved".
+  std::string Describe() const;
+};
+
+// Reads HeldMotion from the failed primitive's `reply` and the hand's history.
+HeldMotion ReadHeldMotion(const PrimitiveReply& reply, const AnalysisInput& input,
+                          const ActionTuning& tuning);
+
 // "12.0 mm".
 std::string Millimetres(double metres);
 

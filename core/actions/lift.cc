@@ -47,15 +47,12 @@ class Lift : public ActionRoutines {
     }
     const PrimitiveReply* reply = FailedReply(input);
     if (reply == nullptr || !Saturated(*reply)) return ServoOrCollision(input);
-    const bool touch = TouchFelt(reply->arm, tuning());
-    const bool moved = HandMoved(input, tuning());
+    const HeldMotion held = ReadHeldMotion(*reply, input, tuning());
     std::vector<FailureReasonRef> possible;
-    if (!touch) possible.push_back(in_hand);
-    if (moved) possible.push_back(Reason(FailureKind::kOperational, "COLLISION"));
-    if (!moved || !touch) possible.push_back(movable);
-    return FraVerdict(possible, {},
-                      std::string("SATURATION; touch sensors ") + (touch ? "active" : "inactive") +
-                          "; the hand " + (moved ? "moved" : "has not moved"));
+    if (!held.touch) possible.push_back(in_hand);
+    if (held.moved) possible.push_back(Reason(FailureKind::kOperational, "COLLISION"));
+    if (!held.moved || !held.touch) possible.push_back(movable);
+    return FraVerdict(possible, {}, held.Describe());
   }
 
  protected:

@@ -80,16 +80,13 @@ class Transport : public ActionRoutines {
     if (reply == nullptr || !Saturated(*reply)) {
       return FraVerdict({servo}, {}, "TOLERANCE-EXCEEDED without SATURATION: SERVO-ERROR");
     }
-    const bool touch = TouchFelt(reply->arm, tuning());
-    const bool moved = HandMoved(input, tuning());
+    const HeldMotion held = ReadHeldMotion(*reply, input, tuning());
     std::vector<FailureReasonRef> possible;
-    if (!touch) possible.insert(possible.end(), {propped, in_hand});
-    if (moved) possible.insert(possible.end(), {servo, collision});
-    if (!moved || !touch) possible.push_back(movable);
+    if (!held.touch) possible.insert(possible.end(), {propped, in_hand});
+    if (held.moved) possible.insert(possible.end(), {servo, collision});
+    if (!held.moved || !held.touch) possible.push_back(movable);
     if (input.replies.size() == kLoweringPrimitive) possible.push_back(not_at);
-    return FraVerdict(possible, {},
-                      std::string("SATURATION; touch sensors ") + (touch ? "active" : "inactive") +
-                          "; the hand " + (moved ? "moved" : "has not moved"));
+    return FraVerdict(possible, {}, held.Describe());
   }
 
  protected:
