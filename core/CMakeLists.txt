@@ -18,9 +18,13 @@ add_library(mend_core
   actions/locate_relative_to_hand.cc
   actions/move_hand_to.cc
   actions/move_hand_to_grasp.cc
+  actions/move_hand_to_grasp_perpendicular.cc
   actions/move_object_to.cc
   actions/open.cc
+  actions/outcome_tests.cc
   actions/primitive.cc
+  actions/recovery_moves.cc
+  actions/search.cc
   actions/transport.cc
   exec/activity.cc
   exec/executive.cc

@@ -116,16 +116,16 @@
                       <joint name="finger_left" class="finger" axis="0 1 0"/>
                       <geom name="pad_left" class="finger" type="box" pos="0.04 0.006 0"
                             size="0.04 0.006 0.015"/>
-                      <site name="touch_left_site" class="finger" pos="0.04 0.003 0"
-                            size="0.036 0.0065 0.017"/>
+                      <site name="touch_left_site" class="finger" pos="0.0375 0.003 0"
+                            size="0.0385 0.0065 0.017"/>
                     </body>
                     <body name="finger_right" pos="0.065 0 0">
                       <inertial pos="0.04 -0.006 0" mass="0.05" diaginertia="1e-5 1e-5 1e-5"/>
                       <joint name="finger_right" class="finger" axis="0 -1 0"/>
                       <geom name="pad_right" class="finger" type="box" pos="0.04 -0.006 0"
                             size="0.04 0.006 0.015"/>
-                      <site name="touch_right_site" class="finger" pos="0.04 -0.003 0"
-                            size="0.036 0.0065 0.017"/>
+                      <site name="touch_right_site" class="finger" pos="0.0375 -0.003 0"
+                            size="0.0385 0.0065 0.017"/>
                     </body>
                   </body>
                 </body>

@@ -5,9 +5,16 @@ add_library(mend_recovery
   failure_tree_dot.cc
   explanation.cc
   plan_patcher.cc
+  decider.cc
   fra_recovery_handler.cc
+  mend_recovery_handler.cc
+  moa_recovery_handler.cc
+  multiple_outcome_analysis.cc
   policy.cc
   recovery_episode.cc
+  outcome_model.cc
+  outcome_model_parser.cc
+  outcome_model_loader.cc
   test_matrix.cc
   test_selection.cc
   test_policy.cc

@@ -1,7 +1,6 @@
 #include "recovery/fra_recovery_handler.h"
 
 #include "recovery/failure_tree_builder.h"
-#include "recovery/plan_patcher.h"
 
 namespace mend::recovery {
 namespace {
@@ -27,41 +26,52 @@ std::string Joined(const std::vector<std::string>& actions) {
 
 }  // namespace
 
-core::RecoveryDecision FraRecoveryHandler::Recover(core::RecoveryContext& context) {
-  RecoveryEpisode episode = StartEpisode(context);
-  episode.tree = BuildFailureTree(AnalysisInputOf(context));
-  ExplanationChoice choice = ChooseExplanation(episode.tree);
-  episode.chosen = std::move(choice.chosen);
-  episode.alternatives = std::move(choice.alternatives);
+PatchPlan AnalyseFailureReasons(const core::RecoveryContext& context, RecoveryEpisode* episode) {
+  episode->tree = BuildFailureTree(AnalysisInputOf(context));
+  ExplanationChoice choice = ChooseExplanation(episode->tree);
+  episode->chosen = std::move(choice.chosen);
+  episode->alternatives = std::move(choice.alternatives);
   PatchPlan patch;
-  if (!episode.chosen) {
-    episode.why = Unexplained(episode.tree);
+  if (!episode->chosen) {
+    episode->why = Unexplained(episode->tree);
   } else {
-    patch = PatchFor(episode.tree, *episode.chosen, context.knowledge);
-    episode.why = patch.why;
+    patch = PatchFor(episode->tree, *episode->chosen, context.knowledge);
+    episode->why = patch.why;
   }
-  const std::string explanation =
-      episode.chosen ? "explanation " + ToString(*episode.chosen) + ". " : "";
+  return patch;
+}
+
+core::RecoveryDecision PatchBudget::Decide(const core::RecoveryContext& context,
+                                           const PatchPlan& patch, const std::string& prefix,
+                                           RecoveryEpisode episode) {
   if (!patch.ok) {
     episode.decision = RecoveryEpisode::Decision::kHumanAid;
-    Record(episode);
+    const std::string why = episode.why;
+    record_(std::move(episode));
     return core::RecoveryDecision::Abort(
-        core::AbortReport(context, "FRA: " + explanation + episode.why + ": human aid requested."));
+        core::AbortReport(context, prefix + why + ": human aid requested."));
   }
-  if (patches_ >= options_.max_patches) {
+  if (patches_ >= max_patches_) {
     episode.decision = RecoveryEpisode::Decision::kBudgetExhausted;
-    episode.why = "recovery budget exhausted: " + std::to_string(options_.max_patches) +
+    episode.why = "recovery budget exhausted: " + std::to_string(max_patches_) +
                   " patch(es) already made this trial; would patch " + Joined(patch.actions);
-    Record(episode);
-    return core::RecoveryDecision::Abort(
-        core::AbortReport(context, "FRA: " + explanation + episode.why + "."));
+    const std::string why = episode.why;
+    record_(std::move(episode));
+    return core::RecoveryDecision::Abort(core::AbortReport(context, prefix + why + "."));
   }
   ++patches_;
   episode.decision = RecoveryEpisode::Decision::kPatched;
   episode.patch = patch.actions;
-  Record(episode);
-  return core::RecoveryDecision::Patch(patch.steps,
-                                       "FRA: " + explanation + "Patch: " + Joined(patch.actions));
+  record_(std::move(episode));
+  return core::RecoveryDecision::Patch(patch.steps, prefix + "Patch: " + Joined(patch.actions));
+}
+
+core::RecoveryDecision FraRecoveryHandler::Recover(core::RecoveryContext& context) {
+  RecoveryEpisode episode = StartEpisode(context);
+  const PatchPlan patch = AnalyseFailureReasons(context, &episode);
+  const std::string explanation =
+      episode.chosen ? "explanation " + ToString(*episode.chosen) + ". " : "";
+  return budget_.Decide(context, patch, "FRA: " + explanation, std::move(episode));
 }
 
 }  // namespace mend::recovery

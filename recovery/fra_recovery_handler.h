@@ -5,6 +5,10 @@
 #ifndef MEND_RECOVERY_FRA_RECOVERY_HANDLER_H_
 #define MEND_RECOVERY_FRA_RECOVERY_HANDLER_H_
 
+#include <functional>
+#include <string>
+
+#include "recovery/plan_patcher.h"
 #include "recovery/recording_recovery_handler.h"
 
 namespace mend::recovery {
@@ -14,9 +18,37 @@ struct FraOptions {
   int max_patches = 3;
 };
 
+// Failure reason analysis of `context` into `episode`: the tree, the chosen explanation and
+// the alternatives, and the PLAN-PATCHER's patch for the chosen one (episode->why says how it
+// was composed or why there is none).
+PatchPlan AnalyseFailureReasons(const core::RecoveryContext& context, RecoveryEpisode* episode);
+
+// The recovery budget of a trial, and the decision that spends it: a patch within budget is
+// spliced in; no patch, or none left, aborts. Every decision is recorded.
+class PatchBudget {
+ public:
+  PatchBudget(int max_patches, std::function<void(RecoveryEpisode)> record)
+      : max_patches_(max_patches), record_(std::move(record)) {}
+
+  // Decides on `patch` for `episode` (whose why explains a missing patch); `prefix` starts the
+  // explanation ("FRA: explanation ... ").
+  core::RecoveryDecision Decide(const core::RecoveryContext& context, const PatchPlan& patch,
+                                const std::string& prefix, RecoveryEpisode episode);
+
+  void Reset() { patches_ = 0; }
+  int patches() const { return patches_; }
+
+ private:
+  int max_patches_;
+  std::function<void(RecoveryEpisode)> record_;
+  int patches_ = 0;
+};
+
 class FraRecoveryHandler : public RecordingRecoveryHandler {
  public:
-  explicit FraRecoveryHandler(FraOptions options = {}) : options_(options) {}
+  explicit FraRecoveryHandler(FraOptions options = {})
+      : options_(options),
+        budget_(options.max_patches, [this](RecoveryEpisode e) { Record(std::move(e)); }) {}
 
   // Failure reason analysis and PLAN-PATCHER for `context.failed_node`; records an episode.
   core::RecoveryDecision Recover(core::RecoveryContext& context) override;
@@ -24,16 +56,16 @@ class FraRecoveryHandler : public RecordingRecoveryHandler {
   // Starts a new trial: episodes forgotten, the budget restored.
   void Reset() override {
     RecordingRecoveryHandler::Reset();
-    patches_ = 0;
+    budget_.Reset();
   }
 
   // Patches made since the last Reset.
-  int patches() const { return patches_; }
+  int patches() const { return budget_.patches(); }
   const FraOptions& options() const { return options_; }
 
  private:
   FraOptions options_;
-  int patches_ = 0;
+  PatchBudget budget_;
 };
 
 }  // namespace mend::recovery

@@ -2,6 +2,9 @@
 
 #include <utility>
 
+#include "recovery/mend_recovery_handler.h"
+#include "recovery/moa_recovery_handler.h"
+
 namespace mend::recovery {
 namespace {
 
@@ -18,8 +21,13 @@ class NoneRecoveryHandler : public RecordingRecoveryHandler {
   }
 };
 
-constexpr std::pair<Policy, std::string_view> kPolicies[] = {{Policy::kNone, "none"},
-                                                             {Policy::kFra, "fra"}};
+constexpr std::pair<Policy, std::string_view> kPolicies[] = {
+    {Policy::kNone, "none"}, {Policy::kFra, "fra"}, {Policy::kMoa, "moa"}, {Policy::kMend, "mend"}};
+
+const OutcomeModels& ModelsOf(const PolicyOptions& options) {
+  static const OutcomeModels kNoModels;
+  return options.outcome_models != nullptr ? *options.outcome_models : kNoModels;
+}
 
 }  // namespace
 
@@ -50,6 +58,10 @@ std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(Policy policy,
       return std::make_unique<NoneRecoveryHandler>();
     case Policy::kFra:
       return std::make_unique<FraRecoveryHandler>(options.fra);
+    case Policy::kMoa:
+      return std::make_unique<MoaRecoveryHandler>(ModelsOf(options), options.fra);
+    case Policy::kMend:
+      return std::make_unique<MendRecoveryHandler>(ModelsOf(options), options.fra);
   }
   return std::make_unique<NoneRecoveryHandler>();
 }

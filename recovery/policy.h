@@ -1,5 +1,6 @@
-// Recovery policies, chosen with `--policy` (issue 5): `none` aborts at the first failure;
-// `fra` is failure reason analysis with PLAN-PATCHER (chapter 4). Issue 6 adds `moa` and `mend`.
+// Recovery policies, chosen with `--policy`: `none` aborts at the first failure; `fra` is
+// failure reason analysis with PLAN-PATCHER (chapter 4); `moa` multiple outcome analysis alone
+// (chapter 5); `mend` both, joined by DECIDER (5.5).
 #ifndef MEND_RECOVERY_POLICY_H_
 #define MEND_RECOVERY_POLICY_H_
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "recovery/fra_recovery_handler.h"
+#include "recovery/outcome_model.h"
 #include "recovery/recording_recovery_handler.h"
 
 namespace mend::recovery {
@@ -17,19 +19,24 @@ namespace mend::recovery {
 enum class Policy {
   kNone,  // abort at the first failure, asking for human aid
   kFra,   // failure reason analysis + PLAN-PATCHER
+  kMoa,   // multiple outcome analysis + the outcome's recovery
+  kMend,  // FRA, DECIDER, MOA for COMPLEX reasons, PLAN-PATCHER
 };
 
-// "none", "fra".
+// "none", "fra", "moa", "mend".
 std::string_view PolicyName(Policy policy);
 
-// The policy spelled `name` ("none", "fra"), or nothing.
+// The policy spelled `name`, or nothing.
 std::optional<Policy> ParsePolicy(std::string_view name);
 
 // Every policy name, in declaration order (for --help and "did you mean").
 std::vector<std::string> PolicyNames();
 
 struct PolicyOptions {
-  FraOptions fra;  // for kFra: the recovery budget
+  FraOptions fra;  // the recovery budget (every policy but none)
+  // The outcome models for kMoa and kMend (not owned; must outlive the handler). None: no
+  // action has a model, so MOA never applies.
+  const OutcomeModels* outcome_models = nullptr;
 };
 
 // A new handler for `policy`, one per trial (or Reset between trials); its episodes() say

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/contacts.h"
 #include "sim/ground_truth.h"
 #include "sim/mujoco_arm.h"
 #include "sim/rock_placement.h"
@@ -18,24 +19,14 @@ constexpr double kRockX = 0.6;      // where the rock is put (on the x axis, yaw
 constexpr double kSlippery = 0.05;  // sliding friction of the SLIDE-OUT set-up
 
 struct Geoms {
-  int pad_left, pad_right, palm, rock, ground;
+  HandGeoms hand;
+  int rock, ground;
 };
 
 Geoms FindGeoms(const World& world, const std::string& rock_body) {
   const mjModel* m = world.model();
   const int body = RequireBody(m, rock_body, world.path());
-  return {mj_name2id(m, mjOBJ_GEOM, "pad_left"), mj_name2id(m, mjOBJ_GEOM, "pad_right"),
-          mj_name2id(m, mjOBJ_GEOM, "palm"), m->body_geomadr[body],
-          mj_name2id(m, mjOBJ_GEOM, "ground")};
-}
-
-bool InContact(const World& world, int a, int b) {
-  const mjData* d = world.data();
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    if ((c.geom1 == a && c.geom2 == b) || (c.geom1 == b && c.geom2 == a)) return true;
-  }
-  return false;
+  return {RequireHandGeoms(world), m->body_geomadr[body], mj_name2id(m, mjOBJ_GEOM, "ground")};
 }
 
 // Opens to `separation`, moves 15 cm above `target` and then down to it (vertical approach,
@@ -59,14 +50,8 @@ core::HandFrame Down(double x, double y, double z) {
 }
 
 std::string ContactEvidence(const World& world, const Geoms& g) {
-  std::string text = "contacts with the rock:";
-  const bool l = InContact(world, g.pad_left, g.rock), r = InContact(world, g.pad_right, g.rock),
-             p = InContact(world, g.palm, g.rock);
-  if (l) text += " left pad";
-  if (r) text += " right pad";
-  if (p) text += " palm";
-  if (!l && !r && !p) text += " none";
-  return text;
+  const HandContacts c = RockContacts(world, g.hand, world.model()->geom_bodyid[g.rock]);
+  return DescribeContacts({c.left, c.right, c.palm, ""});
 }
 
 }  // namespace
@@ -134,10 +119,11 @@ namespace {
 
 // The GRASP SLIDE-OUT set-up: a slippery rock turned 45 degrees, the hand down with its
 // centre `side` * 3.4 cm from the rock's along x (the pads catch it near a corner), GRASP.
-OutcomeSetup SlideOut(World* world, MujocoArm* arm, const Geoms& g, int body, double side) {
+OutcomeSetup SlideOut(World* world, MujocoArm* arm, const Geoms& g, int body,
+                      const std::string& rock_body, double side) {
   // a slippery rock, pads and ground: MuJoCo takes the larger friction of two geoms
   mjModel* m = world->mutable_model();
-  const int slippery[4] = {g.rock, g.pad_left, g.pad_right, g.ground};
+  const int slippery[4] = {g.rock, g.hand.pad_left, g.hand.pad_right, g.ground};
   double saved[4];
   for (int i = 0; i < 4; ++i) {
     if (slippery[i] < 0) continue;
@@ -147,6 +133,7 @@ OutcomeSetup SlideOut(World* world, MujocoArm* arm, const Geoms& g, int body, do
   PlaceRock(world, body, {kRockX, 0, M_PI / 4});
   DriveHand(arm, 0.11, Down(kRockX - side * 0.034, 0, 0.035));
   const core::Vec3 before = TrueBodyPosition(*world, body);
+  const RockBefore rock_before = CaptureRock(*world, rock_body);
   const core::ArmFeedback grasped = arm->Grasp();
   world->StepFor(0.5);
   const core::Vec3 after = TrueBodyPosition(*world, body);
@@ -154,8 +141,10 @@ OutcomeSetup SlideOut(World* world, MujocoArm* arm, const Geoms& g, int body, do
     if (slippery[i] >= 0) m->geom_friction[3 * slippery[i]] = saved[i];
   }
   OutcomeSetup setup;
+  setup.rock_before = rock_before;
   const double moved = side * (after[0] - before[0]);
-  const bool held = InContact(*world, g.pad_left, g.rock) && InContact(*world, g.pad_right, g.rock);
+  const bool held =
+      InContact(*world, g.hand.pad_left, g.rock) && InContact(*world, g.hand.pad_right, g.rock);
   setup.happened = moved > 0.01 && !held && grasped.finger_separation < 0.045;
   char text[200];
   std::snprintf(text, sizeof text,
@@ -176,9 +165,13 @@ OutcomeSetup SetUpOutcome(World* world, OutcomeCase outcome, const std::string& 
   const int body = RequireBody(world->model(), rock_body, world->path());
   ErrorSources no_errors;
   MujocoArm arm(world, &no_errors);
-  if (outcome == OutcomeCase::kSlideOutPositive) return SlideOut(world, &arm, g, body, +1);
-  if (outcome == OutcomeCase::kSlideOutNegative) return SlideOut(world, &arm, g, body, -1);
+  if (outcome == OutcomeCase::kSlideOutPositive)
+    return SlideOut(world, &arm, g, body, rock_body, +1);
+  if (outcome == OutcomeCase::kSlideOutNegative)
+    return SlideOut(world, &arm, g, body, rock_body, -1);
   PlaceRock(world, body, {kRockX, 0, 0});
+  const RockBefore placed = CaptureRock(*world, rock_body);
+  OutcomeSetup setup;
   // the rock's centre is 3 cm up; the left pad's centre is 6.1 cm from the hand axis at 11 cm
   switch (outcome) {
     case OutcomeCase::kLeftTouch:
@@ -207,20 +200,25 @@ OutcomeSetup SetUpOutcome(World* world, OutcomeCase outcome, const std::string& 
       frame.sliding = {0, 1, 0};
       DriveHand(&arm, 0.11, frame);
       world->Forward();  // judged as the push ends: the rock slides on after the palm stops
-      return Judge(*world, g, body, outcome);
+      setup = Judge(*world, g, body, outcome);
+      setup.rock_before = placed;
+      return setup;
     }
     default:
       break;
   }
   world->StepFor(0.3);
   world->Forward();
-  return Judge(*world, g, body, outcome);
+  setup = Judge(*world, g, body, outcome);
+  setup.rock_before = placed;
+  return setup;
 }
 
 OutcomeSetup Judge(const World& world, const Geoms& g, int body, OutcomeCase outcome) {
   OutcomeSetup setup;
-  const bool l = InContact(world, g.pad_left, g.rock), r = InContact(world, g.pad_right, g.rock),
-             p = InContact(world, g.palm, g.rock);
+  const bool l = InContact(world, g.hand.pad_left, g.rock),
+             r = InContact(world, g.hand.pad_right, g.rock),
+             p = InContact(world, g.hand.palm, g.rock);
   const core::Vec3 rock = TrueBodyPosition(world, body);
   const core::HandFrame hand = TrueHandFrame(world);
   const double across = std::abs(rock[1] - hand.position[1]);  // along the sliding vector

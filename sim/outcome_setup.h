@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/outcome_labeller.h"
 #include "sim/world.h"
 
 namespace mend::sim {
@@ -32,8 +33,10 @@ std::string OutcomeName(OutcomeCase outcome);
 std::string OutcomeCaption(OutcomeCase outcome);
 
 struct OutcomeSetup {
-  bool happened = false;  // the contacts (and rock motion) show the case
-  std::string evidence;   // which contacts, where the rock went
+  bool happened = false;   // the contacts (and rock motion) show the case
+  std::string evidence;    // which contacts, where the rock went
+  RockBefore rock_before;  // the rock before the labelled action: as placed for the
+                           // MOVE-HAND-TO-GRASP cases, as the GRASP began for SLIDE-OUT
 };
 
 // Resets `world` to home, places `rock_body` and drives the hand (sim::MujocoArm, no

@@ -5,16 +5,21 @@
 
 #include <optional>
 
+#include "core/operative/vec3.h"
 #include "sim/world.h"
 
 namespace mend::sim {
 
 struct RockVariation {
   std::optional<double> mass;      // kg (the inertia is scaled with it)
-  std::optional<double> friction;  // sliding friction coefficient of its geom
+  std::optional<double> friction;  // sliding friction of its contacts with the robot (the
+                                   // ground keeps its own: a wet rock on dry ground)
   bool anchored = false;           // fixed in the ground: the rock cannot move at all
+  // Half extents of its box geom (m): a rock too wide, too tall or too long; the mass follows
+  // the volume (same density) unless `mass` is given, and it rests on the ground.
+  std::optional<core::Vec3> size;
 
-  bool none() const { return !mass && !friction && !anchored; }
+  bool none() const { return !mass && !friction && !anchored && !size; }
 };
 
 // Applies `variation` to free body `body` of `world`'s model and resets the world to its home

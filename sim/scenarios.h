@@ -1,5 +1,6 @@
-// The thesis's five failure-reason scenarios (4.6.1-4.6.5), each as a trial whose injected
-// error (through the normal error sources) produces the scenario's failure in physics.
+// The thesis's scenarios, each as a trial whose injected error (through the normal error
+// sources) produces the scenario's failure in physics: the five failure-reason scenarios
+// (4.6.1-4.6.5) and one per catalogued outcome of multiple outcome analysis (5.2, 5.3).
 #ifndef MEND_SIM_SCENARIOS_H_
 #define MEND_SIM_SCENARIOS_H_
 
@@ -13,10 +14,12 @@
 namespace mend::sim {
 
 struct Scenario {
-  std::string name;      // "operational"
-  std::string section;   // "4.6.1"
-  std::string injected;  // the error source, in words
-  std::string expected;  // what MEND should conclude, in words (thesis)
+  std::string name;            // "operational"
+  std::string section;         // "4.6.1"
+  std::string injected;        // the error source, in words
+  std::string expected;        // what MEND should conclude, in words (thesis)
+  std::string policy = "fra";  // the default --policy: "fra" (chapter 4), "mend" (chapter 5)
+  std::string outcome;         // moa-* scenarios: the catalogued outcome set up, e.g. "LEFT-TOUCH"
 };
 
 // All scenarios, in thesis order.

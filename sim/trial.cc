@@ -24,7 +24,7 @@ uint64_t StreamSeed(uint64_t trial_seed, uint64_t stream) {
 TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge,
                      core::RecoveryHandler& recovery,
                      const std::vector<core::ExecutiveObserver*>& observers,
-                     const StepHook& step_hook) {
+                     const StepHook& step_hook, const WorldReady& world_ready) {
   World world(config.scene);
   ErrorSources arm_errors(config.arm_errors, StreamSeed(config.seed, kArmStream));
   for (const auto& [move, offset] : config.servo_injections) {
@@ -57,6 +57,7 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   const core::ActionLibrary actions = core::ActionLibrary::Jpl(tuning);
   core::Executive executive(knowledge, actions, arm, eye, recovery, config.executive);
   for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
+  if (world_ready) world_ready(&world);
   core::PlanRequest request{
       config.plan, config.args, SceneStations(world.model()), {}, config.prior};
 

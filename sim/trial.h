@@ -57,13 +57,18 @@ struct TrialResult {
 // Called after every physics step (e.g. to record video); may be empty.
 using StepHook = std::function<void(World&)>;
 
+// Called once with the trial's world after it is set up and before MEND runs, for code that
+// scores with ground truth while the trial runs (the outcome labeller behind a recovery
+// handler, outcome discovery). MEND itself never gets it.
+using WorldReady = std::function<void(World*)>;
+
 // Runs one trial with the JPL action library built from `config.tuning`. Throws ModelError for a
 // scene that does not load or lacks a named element; task failures are data in the result, never
 // exceptions.
 TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge,
                      core::RecoveryHandler& recovery,
                      const std::vector<core::ExecutiveObserver*>& observers,
-                     const StepHook& step_hook = {});
+                     const StepHook& step_hook = {}, const WorldReady& world_ready = {});
 
 // The seeds of a trial's independent error streams, derived from its seed so that adding a
 // source never changes the draws of another.

@@ -24,3 +24,7 @@ add_executable(mend main.cc)
 target_link_libraries(mend PRIVATE mend_cli)
 target_compile_definitions(mend PRIVATE MEND_VERSION="${PROJECT_VERSION}")
 install(TARGETS mend RUNTIME DESTINATION bin)
+
+# `mend discover`
+target_sources(mend_cli PRIVATE cmd_discover.cc discovery_report.cc)
+target_link_libraries(mend_cli PUBLIC mend_discovery)

@@ -76,8 +76,15 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
     video = std::make_unique<TrialVideo>(options.video);
     hook = [&](sim::World& world) { video->OnStep(world); };
   }
+  // the outcome models are checked against --kb, so only policies that use them load them
+  std::optional<recovery::OutcomeModels> models;
+  if (policy == recovery::Policy::kMoa || policy == recovery::Policy::kMend) {
+    models = LoadOutcomeModels(data_dir.string(), *knowledge);
+    if (!models) return kExitBadInput;
+  }
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
+  if (models) policy_options.outcome_models = &*models;
   const PolicyRun run = RunWithPolicy(config, *knowledge, policy, policy_options, observers, hook);
   const sim::TrialResult& result = run.result;
   if (video) video->Finish();
@@ -106,7 +113,9 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
       "Example: mend run --plan PICKUP --args ROCK1 --seed 1 --json out.json\n"
       "         mend run --plan COLLECT --args ROCK1 STATION1 --trace\n"
       "Failures go to the recovery policy (--policy): none aborts at the first failure; fra "
-      "(the default) runs failure reason analysis and the PLAN-PATCHER.\n"
+      "(the default) runs failure reason analysis and the PLAN-PATCHER; moa runs multiple "
+      "outcome analysis (core/knowledge/outcomes/*.kb) and the identified outcome's recovery; "
+      "mend runs FRA and lets DECIDER send COMPLEX reasons to MOA (thesis 5.5).\n"
       "Exit codes: 0 task achieved, 3 aborted / human aid needed, 2 bad input, 1 internal.");
   command->add_option("--plan", options->plan, "Plan (or action) to run, e.g. PICKUP")->required();
   command->add_option("--args", options->args, "Constant arguments, e.g. ROCK1 STATION1");
@@ -124,7 +133,7 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
   command->add_option("--json", options->json, "Write the final trace and status as JSON");
   command->add_option("--video", options->video,
                       "Record the trial from the overview camera (.avi, MJPG)");
-  command->add_option("--policy", options->policy, "Recovery policy: none or fra")
+  command->add_option("--policy", options->policy, "Recovery policy: none, fra, moa or mend")
       ->capture_default_str();
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
       ->check(CLI::Range(0, 100))

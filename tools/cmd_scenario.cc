@@ -16,7 +16,7 @@ namespace {
 
 struct ScenarioOptions {
   std::string name;
-  std::string policy = "fra";
+  std::string policy;  // empty: the scenario's default
   uint64_t seed = 1;
   int budget = 3;
   std::string json;
@@ -35,7 +35,8 @@ const sim::Scenario& FindOrThrow(const std::string& name) {
 
 int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   const sim::Scenario& scenario = FindOrThrow(options.name);
-  const recovery::Policy policy = PolicyFromFlag(options.policy);
+  const std::string policy_name = options.policy.empty() ? scenario.policy : options.policy;
+  const recovery::Policy policy = PolicyFromFlag(policy_name);
   const auto data_dir = FindDataDir(global.data_dir);
   core::Parsed<core::Knowledge> knowledge = core::LoadDefaultKnowledge(data_dir.string());
   if (!knowledge.ok()) {
@@ -43,14 +44,18 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
       std::cerr << FormatDiagnostic(d) << "\n";
     return kExitBadInput;
   }
+  const std::optional<recovery::OutcomeModels> models =
+      LoadOutcomeModels(data_dir.string(), *knowledge.value);
+  if (!models) return kExitBadInput;
   const sim::TrialConfig config =
       sim::ScenarioTrial(scenario, options.seed, (data_dir / "mjcf").string());
   std::cout << "scenario " << scenario.name << " (thesis " << scenario.section << "), seed "
-            << options.seed << ", policy " << options.policy << "\n"
+            << options.seed << ", policy " << policy_name << "\n"
             << "  injected: " << scenario.injected << "\n"
             << "  thesis:   " << scenario.expected << "\n";
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
+  policy_options.outcome_models = &*models;
   PolicyRun run = RunWithPolicy(config, *knowledge.value, policy, policy_options, {});
   std::cout << FormatPolicyRun(run);
   if (!options.json.empty()) {
@@ -78,14 +83,16 @@ void AddScenarioCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   }
   CLI::App* command = app->add_subcommand(
       "scenario",
-      "Reproduce one of the thesis's failure-reason scenarios in physics: inject the error, "
-      "run the plan, and print the failure tree, the explanation chosen, the patched plan and "
-      "the final status. Exits 0 when the scenario ran to its end, whatever the task's "
+      "Reproduce one of the thesis's scenarios in physics: inject the error, run the plan, and "
+      "print the failure tree, the explanation chosen, the tests multiple outcome analysis ran "
+      "with what each eliminated, the outcome identified, the patched plan and the final "
+      "status. Exits 0 when the scenario ran to its end, whatever the task's "
       "status; 2 on bad input. Scenarios:" +
           names);
   command->add_option("NAME", options->name, "Scenario name")->required();
-  command->add_option("--policy", options->policy, "Recovery policy: none or fra")
-      ->capture_default_str();
+  command->add_option("--policy", options->policy,
+                      "Recovery policy: none, fra, moa or mend (default: fra for the "
+                      "failure-reason scenarios, mend for the moa-* ones)");
   command
       ->add_option("--seed", options->seed,
                    "Seed of the rest of the world (the injected error dominates)")

@@ -8,6 +8,7 @@
 #include "sim/model_loader.h"
 #include "sim/mujoco_errors.h"
 #include "tools/cmd_check.h"
+#include "tools/cmd_discover.h"
 #include "tools/cmd_eye_eval.h"
 #include "tools/cmd_run.h"
 #include "tools/cmd_scenario.h"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   AddEyeEvalCommand(&app, &global, &exit_code);
   AddSnapshotCommand(&app, &global, &exit_code);
   AddTestsMinCommand(&app, &global, &exit_code);
+  AddDiscoverCommand(&app, &global, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -50,6 +50,26 @@ json FailureTreeToJson(const recovery::FailureTree& tree) {
           {"fra_rationale", tree.fra_rationale}};
 }
 
+json OutcomeAnalysisToJson(const recovery::OutcomeAnalysis& analysis) {
+  json tests = json::array();
+  for (const recovery::OutcomeTestRun& run : analysis.tests_run) {
+    const bool read = run.reading.status == core::TestReading::Status::kRead;
+    tests.push_back(
+        {{"test", run.test},
+         {"kind", run.kind == recovery::OutcomeTest::Kind::kAcquire ? "acquire" : "feedback"},
+         {"value", read ? json(run.reading.value) : json(nullptr)},
+         {"detail", run.reading.detail},
+         {"eliminated", run.eliminated},
+         {"remaining", run.remaining}});
+  }
+  return {{"model", analysis.model},
+          {"result", std::string(recovery::OutcomeResultName(analysis.result))},
+          {"identified", analysis.identified.empty() ? json(nullptr) : json(analysis.identified)},
+          {"remaining", analysis.remaining},
+          {"tests", tests},
+          {"why", analysis.why}};
+}
+
 json EpisodeToJson(const recovery::RecoveryEpisode& episode) {
   json alternatives = json::array();
   for (const recovery::Explanation& other : episode.alternatives) {
@@ -64,6 +84,9 @@ json EpisodeToJson(const recovery::RecoveryEpisode& episode) {
           {"explanation", episode.chosen ? ExplanationToJson(*episode.chosen) : json(nullptr)},
           {"alternatives", alternatives},
           {"patch", episode.patch},
+          {"decider", episode.decider.empty() ? json(nullptr) : json(episode.decider)},
+          {"outcome_analysis",
+           episode.outcome ? OutcomeAnalysisToJson(*episode.outcome) : json(nullptr)},
           {"tree", FailureTreeToJson(episode.tree)}};
 }
 
@@ -77,11 +100,25 @@ void AddRecoverySummary(const std::vector<recovery::RecoveryEpisode>& episodes, 
   (*record)["patch"] = patch;
   if (episodes.empty()) {
     (*record)["explanation"] = nullptr;
+    (*record)["identified_outcome"] = nullptr;
+    (*record)["tests_run"] = json::array();
     (*record)["alternatives"] = json::array();
     (*record)["tree"] = nullptr;
     return;
   }
   const json& last = all.back();
+  // multiple outcome analysis: the first episode that ran it (later ones follow its recovery)
+  (*record)["identified_outcome"] = nullptr;
+  (*record)["tests_run"] = json::array();
+  for (const recovery::RecoveryEpisode& episode : episodes) {
+    if (!episode.outcome || !(*record)["tests_run"].empty()) continue;
+    const recovery::OutcomeAnalysis& analysis = *episode.outcome;
+    (*record)["identified_outcome"] =
+        analysis.identified.empty() ? json(nullptr) : json(analysis.identified);
+    json names = json::array();
+    for (const recovery::OutcomeTestRun& run : analysis.tests_run) names.push_back(run.test);
+    (*record)["tests_run"] = names;
+  }
   (*record)["explanation"] = last["explanation"];
   (*record)["alternatives"] = last["alternatives"];
   (*record)["tree"] = last["tree"];

@@ -19,8 +19,14 @@ nlohmann::json FailureTreeToJson(const recovery::FailureTree& tree);
 // One failure and what recovery did about it.
 nlohmann::json EpisodeToJson(const recovery::RecoveryEpisode& episode);
 
-// The summary keys from the last episode: "explanation" (null when none),
-// "alternatives", "patch" (every action spliced in by any episode, in order) and "tree".
+// The multiple outcome analysis: {"model", "result", "identified", "remaining", "tests": [{"test",
+// "kind", "value" (null: no reading), "detail", "eliminated", "remaining"}], "why"}.
+nlohmann::json OutcomeAnalysisToJson(const recovery::OutcomeAnalysis& analysis);
+
+// The summary keys from the last episode: "explanation" (null when none), "alternatives",
+// "patch" (every action spliced in by any episode, in order) and "tree"; and from the first
+// episode that ran multiple outcome analysis, "identified_outcome" (null when none) and
+// "tests_run" (the test names, in order).
 void AddRecoverySummary(const std::vector<recovery::RecoveryEpisode>& episodes,
                         nlohmann::json* record);
 

@@ -30,6 +30,25 @@ std::string TreeText(const recovery::FailureTree& tree) {
   return text;
 }
 
+// Multiple outcome analysis: each test with its answer and what it eliminated, the result.
+std::string OutcomeText(const recovery::OutcomeAnalysis& analysis) {
+  std::string text = "  multiple outcome analysis (" + analysis.model + "):\n";
+  for (const recovery::OutcomeTestRun& run : analysis.tests_run) {
+    const bool read = run.reading.status == core::TestReading::Status::kRead;
+    std::string eliminated;
+    for (const std::string& o : run.eliminated) eliminated += " " + o;
+    text +=
+        "    " + std::string(run.kind == recovery::OutcomeTest::Kind::kAcquire ? "ACQUIRE " : "") +
+        run.test + ": " + (read ? (run.reading.value ? "true" : "false") : "no reading") + " (" +
+        run.reading.detail + ")" +
+        (read ? "; eliminated" + (eliminated.empty() ? std::string(" nothing") : eliminated) : "") +
+        "\n";
+  }
+  text += "    " + std::string(recovery::OutcomeResultName(analysis.result)) + ": " + analysis.why +
+          "\n";
+  return text;
+}
+
 }  // namespace
 
 std::string FormatEpisode(const recovery::RecoveryEpisode& episode) {
@@ -41,6 +60,8 @@ std::string FormatEpisode(const recovery::RecoveryEpisode& episode) {
   for (const recovery::Explanation& other : episode.alternatives) {
     text += "  alternative: " + recovery::ToString(other) + "\n";
   }
+  if (!episode.decider.empty()) text += "  DECIDER: " + episode.decider + "\n";
+  if (episode.outcome) text += OutcomeText(*episode.outcome);
   if (!episode.patch.empty()) {
     text += "  patch:";
     for (size_t i = 0; i < episode.patch.size(); ++i) text += (i ? "; " : " ") + episode.patch[i];

@@ -3,8 +3,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 #include "recovery/failure_tree_dot.h"
+#include "recovery/outcome_model_parser.h"
+#include "sim/task_score.h"
 #include "tools/atomic_file.h"
 #include "tools/data_dir.h"
 #include "tools/recovery_json.h"
@@ -21,16 +24,30 @@ recovery::Policy PolicyFromFlag(const std::string& name) {
   throw UsageError("--policy " + name + ": unknown policy; expected one of " + known);
 }
 
+std::optional<recovery::OutcomeModels> LoadOutcomeModels(const std::string& data_dir,
+                                                         const core::Knowledge& knowledge) {
+  core::Parsed<recovery::OutcomeModels> models =
+      recovery::LoadOutcomeModelFiles(recovery::DefaultOutcomeModelFiles(data_dir), knowledge);
+  for (const core::Diagnostic& d : models.diagnostics) std::cerr << FormatDiagnostic(d) << "\n";
+  if (!models.ok()) return std::nullopt;
+  return std::move(*models.value);
+}
+
 PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,
                         recovery::Policy policy, const recovery::PolicyOptions& options,
                         const std::vector<core::ExecutiveObserver*>& observers,
                         const sim::StepHook& step_hook) {
   std::unique_ptr<recovery::RecordingRecoveryHandler> handler =
       recovery::MakeRecoveryHandler(policy, options);
+  sim::OutcomeTruth truth(*handler,
+                          config.args.empty() ? std::string() : sim::BodyName(config.args[0]));
+  std::vector<core::ExecutiveObserver*> all = observers;
+  all.push_back(&truth);
   PolicyRun run;
   run.policy = policy;
-  run.result = sim::RunTrial(config, knowledge, *handler, observers, step_hook);
+  run.result = sim::RunTrial(config, knowledge, truth, all, step_hook, truth.Ready());
   run.episodes = handler->episodes();
+  run.true_outcomes = truth.outcomes();
   run.status = recovery::StatusOf(run.result.run, run.episodes);
   return run;
 }
@@ -48,6 +65,16 @@ std::string FormatPolicyRun(const PolicyRun& run) {
                 std::string(recovery::PolicyName(run.policy)).c_str(), result.run.primitives_sent,
                 result.run.nodes_executed, result.simulated_seconds);
   text += line;
+  for (const recovery::RecoveryEpisode& episode : run.episodes) {
+    if (!episode.outcome) continue;
+    if (const sim::TrueOutcome* truth =
+            sim::FindTrueOutcome(run.true_outcomes, episode.failed_node)) {
+      text +=
+          "true outcome at " + episode.failed_label + " (scoring only): " + truth->label.outcome +
+          " (" + truth->label.description + "); MOA identified " +
+          (episode.outcome->identified.empty() ? "nothing" : episode.outcome->identified) + "\n";
+    }
+  }
   if (!result.fault.empty()) text += "simulation fault: " + result.fault + "\n";
   if (result.score.scored) {
     text += "ground truth (scoring only): " + result.score.goal + ": " +
@@ -62,6 +89,17 @@ nlohmann::json PolicyRunToJson(const sim::TrialConfig& config, const PolicyRun& 
   record["policy"] = std::string(recovery::PolicyName(run.policy));
   record["status"] = std::string(recovery::TrialStatusName(run.status));
   AddRecoverySummary(run.episodes, &record);
+  record["true_outcome"] = nullptr;
+  record["true_outcome_description"] = nullptr;
+  for (const recovery::RecoveryEpisode& episode : run.episodes) {
+    if (!episode.outcome) continue;
+    if (const sim::TrueOutcome* truth =
+            sim::FindTrueOutcome(run.true_outcomes, episode.failed_node)) {
+      record["true_outcome"] = truth->label.outcome;
+      record["true_outcome_description"] = truth->label.description;
+    }
+    break;  // the first analysis, as identified_outcome
+  }
   return record;
 }
 

@@ -8,7 +8,8 @@ ActionLibrary ActionLibrary::Jpl(const ActionTuning& tuning) {
   ActionLibrary library;
   for (auto make : {MakeLocate, MakeLocateRelativeToHand, MakeMoveHandTo, MakeMoveObjectTo,
                     MakeApproach, MakeMoveHandToGrasp, MakeTransport, MakeLift, MakeCloseUntilTouch,
-                    MakeGrasp, MakeOpen, MakeLetgo}) {
+                    MakeGrasp, MakeOpen, MakeLetgo, MakeSearchLeft, MakeSearchRight,
+                    MakeMoveHandToGraspPerpendicular}) {
     library.Add(make(tuning));
   }
   return library;

@@ -48,10 +48,15 @@ FraResult ActionRoutines::Fra(const AnalysisInput& /*input*/) const {
   return result;
 }
 
-MoaResult ActionRoutines::Moa(const AnalysisInput& /*input*/) const {
-  MoaResult result;
-  result.rationale = "MOA-ROUTINE of " + name_ + " not implemented yet";
-  return result;
+TestReading ActionRoutines::ReadFeedbackTest(std::string_view test, const MoaInput& /*input*/,
+                                             const WorldModel& /*world*/) const {
+  return TestReading::Unknown(test);
+}
+
+TestReading ActionRoutines::RunInformationTest(std::string_view test, const MoaInput& /*input*/,
+                                               InformationGatherer& /*gatherer*/,
+                                               WorldModel* /*world*/) const {
+  return TestReading::Unknown(test);
 }
 
 std::optional<std::string> ActionRoutines::CheckParameters(const ActionCall& call,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/actions/action_tuning.h"
+#include "core/actions/information_gatherer.h"
 #include "core/actions/primitive.h"
 #include "core/kb/knowledge_base.h"
 #include "core/plan/instantiate.h"
@@ -69,8 +70,7 @@ struct FinishUpResult {
 };
 
 //----------------------------------------------------------------------------------------------
-// FRA and MOA slots: plain data for recovery/ to consume (design.md section 2). The recovery
-// issues fill them; until then every routine answers implemented == false.
+// FRA and MOA routines: plain data for recovery/ to consume (design.md section 2).
 
 struct FailureReasonRef {
   FailureKind kind = FailureKind::kOperational;
@@ -91,10 +91,35 @@ struct FraResult {
   std::string rationale;
 };
 
-struct MoaResult {
-  bool implemented = false;           // false: "MOA-ROUTINE not implemented yet"
-  std::vector<std::string> outcomes;  // the outcomes still possible (Fig 5.2 names)
-  std::string rationale;
+// MOA-ROUTINE (thesis 5.2): how an action reads the tests of its outcome models (the models
+// themselves are data: recovery/outcome_model.h). Every test reads belief and feedback only.
+struct MoaInput {
+  const ActionCall& call;
+  const std::vector<PrimitiveReply>& replies;  // feedback of the failed node's primitives
+  const HandFrame& failure_hand;               // the hand at the failure (5.2.4)
+  const NodeFailure& failure;
+};
+
+// One test's result.
+struct TestReading {
+  enum class Status {
+    kRead,         // `value` holds the test's answer
+    kUnknownTest,  // this action does not implement a test of that name
+    kNoReading,    // the test could not be carried out (e.g. the EYE did not find the object)
+  };
+  Status status = Status::kUnknownTest;
+  bool value = false;
+  std::string detail;  // the numbers behind it, for the trace and the report
+
+  static TestReading Read(bool value, std::string detail) {
+    return {Status::kRead, value, std::move(detail)};
+  }
+  static TestReading Unknown(std::string_view test) {
+    return {Status::kUnknownTest, false, "no test " + std::string(test) + " for this action"};
+  }
+  static TestReading NoReading(std::string detail) {
+    return {Status::kNoReading, false, std::move(detail)};
+  }
 };
 
 //----------------------------------------------------------------------------------------------
@@ -129,8 +154,17 @@ class ActionRoutines {
   // FRA-ROUTINE slot (thesis 4.5, Fig 4.4): not implemented yet in core.
   virtual FraResult Fra(const AnalysisInput& input) const;
 
-  // MOA-ROUTINE slot (thesis 5.2): not implemented yet in core.
-  virtual MoaResult Moa(const AnalysisInput& input) const;
+  // MOA-ROUTINE, feedback half (Fig 5.4, 5.5): the value of feedback test `test` after the
+  // failure, from the replies and `world` (belief). The default knows no test.
+  virtual TestReading ReadFeedbackTest(std::string_view test, const MoaInput& input,
+                                       const WorldModel& world) const;
+
+  // MOA-ROUTINE, information-gathering half (Fig 5.6): runs test `test` as primitives sent
+  // through `gatherer` (the executive's ACQUIRE state, which updates the hand in `world`) and
+  // reads its answer; it may also correct belief it measured (an object's location from a
+  // bump). The default knows no test.
+  virtual TestReading RunInformationTest(std::string_view test, const MoaInput& input,
+                                         InformationGatherer& gatherer, WorldModel* world) const;
 
  protected:
   // How this action judges one of its conditions; the default, for a condition no check is

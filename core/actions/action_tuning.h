@@ -51,6 +51,32 @@ struct ActionTuning {
   double graspable_margin = 0.01;
   // "The hand has not moved" (4.6.5): it moved less than this during the failed primitive (m).
   double unmoved_tolerance = 0.01;
+
+  // Hand geometry the MOA-ROUTINEs reason with (robot knowledge; mjcf/jpl_robot.xml): the
+  // fingertips lie this far beyond the grasp centre along the approach vector, the palm's
+  // inner face this far behind it, and each pad is this thick along the sliding vector (m).
+  double fingertip_beyond_grasp = 0.025;
+  double palm_behind_grasp = 0.055;
+  double pad_thickness = 0.012;
+  double pad_half_width = 0.015;  // across the sliding vector (m)
+
+  // MOA feedback tests (thesis 5.2.2, Fig 5.4). HAND-ON-OBJECT / PALM-ON-OBJECT: the
+  // fingertips / the palm within this of the object's estimated top; HAND-ON-GROUND: the
+  // fingertips within this of its support level (m). The palm's is tighter: a hand that
+  // overshot onto the ground beside a 6 cm rock has its palm 2 cm above the rock's top.
+  double on_object_tolerance = 0.02;
+  double palm_on_object_tolerance = 0.012;
+  double on_ground_tolerance = 0.015;
+
+  // MOA information-gathering actions (5.2.3, Fig 5.6, 5.11). BUMP-TESTs lift the hand this
+  // much before moving over, and a bump counts when the fingertips stop more than
+  // bump_above_ground above the support level (m). PISV-BUMP-TEST probes with the closed hand
+  // up to pisv_bump_distance each way, coming down every bump_step. VISION looks from the
+  // approach point above the failure (look_height, look_beyond).
+  double bump_lift = 0.03;
+  double bump_above_ground = 0.02;
+  double pisv_bump_distance = 0.15;
+  double bump_step = 0.03;  // PISV-BUMP-TEST probes every this far (m)
 };
 
 }  // namespace mend::core

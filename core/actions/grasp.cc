@@ -2,6 +2,7 @@
 #include "core/actions/belief_checks.h"
 #include "core/actions/fra_tests.h"
 #include "core/actions/jpl_actions.h"
+#include "core/actions/outcome_tests.h"
 
 namespace mend::core {
 namespace {
@@ -50,6 +51,13 @@ class Grasp : public ActionRoutines {
                             "): nothing too wide was between them");
     }
     return FraVerdict({within, graspable}, {}, "the fingers failed: " + input.failure.what);
+  }
+
+  // MOA-ROUTINE (5.3): PISV-BUMP-TEST of model GRASP-SLIDE-OUT; no feedback test tells the
+  // two sides apart.
+  TestReading RunInformationTest(std::string_view test, const MoaInput& input,
+                                 InformationGatherer& gatherer, WorldModel* world) const override {
+    return RunGraspInformationTest(test, input, gatherer, world, tuning());
   }
 
  protected:

@@ -22,6 +22,11 @@ std::unique_ptr<ActionRoutines> MakeMoveHandToGrasp(
     const ActionTuning& tuning);                                            // move_hand_to_grasp.cc
 std::unique_ptr<ActionRoutines> MakeTransport(const ActionTuning& tuning);  // transport.cc
 std::unique_ptr<ActionRoutines> MakeLift(const ActionTuning& tuning);       // lift.cc (ours)
+// ARM actions of multiple outcome analysis's recoveries (thesis Fig 5.7)
+std::unique_ptr<ActionRoutines> MakeSearchLeft(const ActionTuning& tuning);   // search.cc
+std::unique_ptr<ActionRoutines> MakeSearchRight(const ActionTuning& tuning);  // search.cc
+std::unique_ptr<ActionRoutines> MakeMoveHandToGraspPerpendicular(
+    const ActionTuning& tuning);  // move_hand_to_grasp_perpendicular.cc
 // ARM actions, specialisations of SEPARATE (3.4.1 2)
 std::unique_ptr<ActionRoutines> MakeCloseUntilTouch(
     const ActionTuning& tuning);                                        // close_until_touch.cc

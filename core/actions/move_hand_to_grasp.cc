@@ -4,6 +4,7 @@
 #include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
 #include "core/actions/jpl_actions.h"
+#include "core/actions/outcome_tests.h"
 
 namespace mend::core {
 namespace {
@@ -86,6 +87,16 @@ class MoveHandToGrasp : public ActionRoutines {
                         why + "; estimated width " + Millimetres(object->width) + " fits the hand");
     }
     return FraVerdict({location, graspable}, {}, why);
+  }
+
+  // MOA-ROUTINE (5.2.2, 5.2.3): the tests of model MHTG-OUTCOMES.
+  TestReading ReadFeedbackTest(std::string_view test, const MoaInput& input,
+                               const WorldModel& world) const override {
+    return ReadHandToGraspFeedback(test, input, world, tuning());
+  }
+  TestReading RunInformationTest(std::string_view test, const MoaInput& input,
+                                 InformationGatherer& gatherer, WorldModel* world) const override {
+    return RunHandToGraspInformationTest(test, input, gatherer, world, tuning());
   }
 
  protected:

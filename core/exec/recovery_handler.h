@@ -19,16 +19,6 @@
 
 namespace mend::core {
 
-// Lets recovery run information-gathering primitives (TOUCH-TEST, BUMP-TESTs: thesis 5.2.3):
-// the executive enters ACQUIRE, sends the primitive, records the reply, updates the hand.
-class InformationGatherer {
- public:
-  virtual ~InformationGatherer() = default;
-
-  // Executes `primitive` in the ACQUIRE state and returns the operative module's reply.
-  virtual PrimitiveReply Acquire(const Primitive& primitive) = 0;
-};
-
 // Everything recovery may read, and the world model it may correct.
 struct RecoveryContext {
   const Knowledge& knowledge;

@@ -13,13 +13,14 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 TEST(PolicyTest, NamesParseBack) {
-  EXPECT_THAT(PolicyNames(), ElementsAre("none", "fra"));
+  EXPECT_THAT(PolicyNames(), ElementsAre("none", "fra", "moa", "mend"));
   for (const std::string& name : PolicyNames()) {
     ASSERT_TRUE(ParsePolicy(name).has_value()) << name;
     EXPECT_EQ(PolicyName(*ParsePolicy(name)), name);
   }
   EXPECT_FALSE(ParsePolicy("FRA").has_value());
-  EXPECT_FALSE(ParsePolicy("moa").has_value());
+  EXPECT_FALSE(ParsePolicy("MOA").has_value());
+  EXPECT_FALSE(ParsePolicy("retry").has_value());
 }
 
 TEST(PolicyTest, FraHandlerCarriesTheBudget) {

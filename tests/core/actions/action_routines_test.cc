@@ -158,13 +158,31 @@ TEST_F(ActionRoutinesTest, OpenReleasesWhatTheHandHeld) {
   EXPECT_EQ(world_.FindObject("ROCK1")->location, (Vec3{0.4, 0.1, 0.02}));
 }
 
-TEST_F(ActionRoutinesTest, EveryActionHasAnFraRoutineAndMoaSlotsAwaitTheirIssue) {
+TEST_F(ActionRoutinesTest, EveryActionHasAnFraRoutine) {
   const NodeFailure failure{FailureSource::kCompletionMessage, Completion::kSaturation, "", ""};
   const AnalysisInput input{{"MOVE-HAND-TO-GRASP", {"ROCK1"}, ""}, failure, {}, world_};
   for (const std::string& name : library_.Names()) {
     EXPECT_TRUE(Routines(name).Fra(input).implemented) << name;
-    EXPECT_FALSE(Routines(name).Moa(input).implemented) << name;
   }
+}
+
+TEST_F(ActionRoutinesTest, OnlyTheModelledActionsReadOutcomeTests) {
+  const NodeFailure failure{FailureSource::kCompletionMessage, Completion::kSaturation, "", ""};
+  const ActionCall call{"MOVE-HAND-TO-GRASP", {"ROCK1"}, ""};
+  const std::vector<PrimitiveReply> replies;
+  const HandFrame hand;
+  const MoaInput input{call, replies, hand, failure};
+  for (const std::string& name : library_.Names()) {
+    const TestReading reading = Routines(name).ReadFeedbackTest("HAND-ON-OBJECT", input, world_);
+    if (name == "MOVE-HAND-TO-GRASP") {
+      EXPECT_NE(reading.status, TestReading::Status::kUnknownTest);
+    } else {
+      EXPECT_EQ(reading.status, TestReading::Status::kUnknownTest) << name;
+      EXPECT_EQ(reading.detail, "no test HAND-ON-OBJECT for this action") << name;
+    }
+  }
+  EXPECT_EQ(Routines("MOVE-HAND-TO-GRASP").ReadFeedbackTest("NO-SUCH-TEST", input, world_).status,
+            TestReading::Status::kUnknownTest);
 }
 
 TEST_F(ActionRoutinesTest, GraspableIsFalseForAnObjectWiderThanTheHandOpens) {

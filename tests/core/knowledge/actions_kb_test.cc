@@ -94,6 +94,14 @@ const std::vector<AppendixModel>& AppendixOne() {
 
 // Our actions beyond Appendix 1 (each a CHOICE commented in actions.kb), in the same notation:
 // every relation each has.
+// The failure model of each MOA recovery action.
+const std::vector<std::pair<std::string, std::string>> kMoaRecovery = {
+    {"OE", "SERVO-ERROR"},
+    {"IE", "LOCATION(rock)"},
+    {"PE", "EMPTY-HAND"},
+    {"PE", "OPEN-HAND"},
+    {"RESULT", "WITHIN-GRASP(rock)"}};
+
 const std::vector<AppendixModel>& Additions() {
   static const std::vector<AppendixModel> table = {
       {"LIFT",
@@ -103,6 +111,10 @@ const std::vector<AppendixModel>& Additions() {
         {"CE", "MOVABLE(rock)"},
         {"PE", "IN-HAND(rock)"},
         {"RESULT", "OFF-SUPPORT(rock)"}}},
+      // the recoveries of multiple outcome analysis (Fig 5.7)
+      {"SEARCH-LEFT", {"rock", "frame"}, kMoaRecovery},
+      {"SEARCH-RIGHT", {"rock", "frame"}, kMoaRecovery},
+      {"MOVE-HAND-TO-GRASP-PERPENDICULAR", {"rock", "frame"}, kMoaRecovery},
   };
   return table;
 }

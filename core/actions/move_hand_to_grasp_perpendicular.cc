@@ -1,0 +1,60 @@
+// MOVE-HAND-TO-GRASP-PERPENDICULAR(object, frame) (thesis Fig 5.7, "attempt grasp along the
+// perpendicular direction"): the recovery of DOUBLE-TOUCH, where both fingers came down on an
+// object too wide in that orientation. From `frame`, the hand at the failure, the hand rises,
+// turns its sliding vector a quarter turn about the approach vector and descends again.
+#include "core/actions/belief_checks.h"
+#include "core/actions/fra_tests.h"
+#include "core/actions/grasp_geometry.h"
+#include "core/actions/jpl_actions.h"
+#include "core/actions/recovery_moves.h"
+
+namespace mend::core {
+namespace {
+
+class MoveHandToGraspPerpendicular : public ActionRoutines {
+ public:
+  explicit MoveHandToGraspPerpendicular(const ActionTuning& tuning)
+      : ActionRoutines("MOVE-HAND-TO-GRASP-PERPENDICULAR", {ParamKind::kObject, ParamKind::kFrame},
+                       tuning) {}
+
+  // INTERPRET: up, turn the sliding vector to approach x sliding, down at the same place.
+  Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
+    const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
+    const FrameDescriptor* failure = world.FindFrame(Arg(call, 1));
+    if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
+    if (failure == nullptr) return {{}, "no frame " + Arg(call, 1)};
+    HandFrame target = failure->frame;
+    target.sliding =
+        HorizontalUnit(Cross(failure->frame.approach, failure->frame.sliding), {1, 0, 0});
+    return {RaiseOverAndDescend(world, *object, target, tuning()), std::nullopt};
+  }
+
+  // FINISH-UP: no touch: the fingers surround the object across its narrow side; belief takes
+  // the new grasp direction and the hand's place as the object's.
+  FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& replies,
+                          WorldModel* world) const override {
+    FinishUpResult result = SettleAroundObject(call, replies, name(), tuning(), world);
+    if (result.ok()) world->Object(Arg(call, 0)).grasp_direction = world->hand().frame.sliding;
+    return result;
+  }
+
+  // FRA-ROUTINE: as SEARCH's.
+  FraResult Fra(const AnalysisInput& input) const override { return SearchFra(input); }
+
+ protected:
+  Judgement CheckCondition(const Condition& condition, const ActionCall& call,
+                           const WorldModel& world) const override {
+    if (condition.what.name == "EMPTY-HAND") return JudgeEmptyHand(world, tuning());
+    if (condition.what.name == "OPEN-HAND") return JudgeOpenHand(world, tuning());
+    if (condition.what.name == "LOCATION") return JudgeLocationKnown(world, Arg(call, 0));
+    return ActionRoutines::CheckCondition(condition, call, world);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ActionRoutines> MakeMoveHandToGraspPerpendicular(const ActionTuning& tuning) {
+  return std::make_unique<MoveHandToGraspPerpendicular>(tuning);
+}
+
+}  // namespace mend::core

@@ -1,0 +1,89 @@
+#include "recovery/moa_recovery_handler.h"
+
+#include "core/plan/instantiate.h"
+
+namespace mend::recovery {
+namespace {
+
+// The failed action's MOA-ROUTINE, reading feedback and acquiring through the executive.
+class RoutineTestReader : public OutcomeTestReader {
+ public:
+  RoutineTestReader(const core::ActionRoutines& routines, const core::MoaInput& input,
+                    core::RecoveryContext& context)
+      : routines_(routines), input_(input), context_(context) {}
+
+  core::TestReading Feedback(std::string_view test) override {
+    return routines_.ReadFeedbackTest(test, input_, context_.world);
+  }
+  core::TestReading Acquire(std::string_view test) override {
+    return routines_.RunInformationTest(test, input_, context_.gatherer, &context_.world);
+  }
+
+ private:
+  const core::ActionRoutines& routines_;
+  const core::MoaInput& input_;
+  core::RecoveryContext& context_;
+};
+
+}  // namespace
+
+OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context) {
+  const core::TraceNode* node = context.trace.Find(context.failed_node);
+  const core::ActionRoutines* routines =
+      node == nullptr ? nullptr : context.actions.Find(node->call.action);
+  if (routines == nullptr) {
+    OutcomeAnalysis analysis;
+    analysis.model = model.name;
+    analysis.why = "no routines for the failed action";
+    return analysis;
+  }
+  const std::string frame = "FAILURE-HAND-" + std::to_string(context.failed_node);
+  const core::HandFrame failure_hand = context.world.hand().frame;
+  context.world.AddFrame({frame, failure_hand});
+  const core::MoaInput input{node->call, context.replies, failure_hand, context.failure};
+  RoutineTestReader reader(*routines, input, context);
+  return AnalyseOutcomes(model, reader, node->call.args, frame);
+}
+
+PatchPlan OutcomePatch(const OutcomeAnalysis& analysis, const core::Knowledge& knowledge) {
+  PatchPlan plan;
+  if (analysis.result != OutcomeAnalysis::Result::kIdentified) {
+    plan.why = "MOA: " + analysis.why;
+    return plan;
+  }
+  plan.steps = analysis.recovery;
+  for (const core::Step& step : plan.steps) {
+    const core::Parsed<std::vector<core::ActionCall>> calls =
+        core::InstantiateStep(knowledge.plans, knowledge.kb, step, {});
+    if (!calls.ok()) {
+      plan.why = "recovery step " + core::CallText(step.name, step.args) +
+                 " cannot be run: " + calls.diagnostics.front().message;
+      return plan;
+    }
+    for (const core::ActionCall& call : *calls.value) plan.actions.push_back(core::ToString(call));
+  }
+  plan.ok = true;
+  plan.why = plan.steps.empty() ? "recovery of " + analysis.identified + ": nothing more"
+                                : "recovery of " + analysis.identified;
+  return plan;
+}
+
+std::string MoaSummary(const OutcomeAnalysis& analysis) {
+  return "MOA (" + analysis.model + "): " + DescribeTests(analysis) + "; " + analysis.why + ". ";
+}
+
+core::RecoveryDecision MoaRecoveryHandler::Recover(core::RecoveryContext& context) {
+  RecoveryEpisode episode = StartEpisode(context);
+  const core::TraceNode* node = context.trace.Find(context.failed_node);
+  const OutcomeModel* model = node == nullptr ? nullptr : models_.Find(node->call.action);
+  if (model == nullptr) {
+    episode.why = "no outcome model for " + (node ? node->call.action : std::string("the action"));
+    return budget_.Decide(context, PatchPlan{}, "MOA: ", std::move(episode));
+  }
+  episode.outcome = RunOutcomeAnalysis(*model, context);
+  const PatchPlan patch = OutcomePatch(*episode.outcome, context.knowledge);
+  episode.why = patch.why;
+  return budget_.Decide(context, patch, MoaSummary(*episode.outcome), std::move(episode));
+}
+
+}  // namespace mend::recovery

@@ -1,0 +1,48 @@
+// Policy `moa` (thesis chapter 5 alone): on a failure of an action with an outcome model, find
+// out what state the world is in (recovery/multiple_outcome_analysis.h) and splice in that
+// outcome's recovery; no failure reason analysis. Failures of actions without a model, an
+// anomaly (every outcome eliminated) and an ambiguity abort, asking for human aid.
+#ifndef MEND_RECOVERY_MOA_RECOVERY_HANDLER_H_
+#define MEND_RECOVERY_MOA_RECOVERY_HANDLER_H_
+
+#include <string>
+
+#include "recovery/fra_recovery_handler.h"
+#include "recovery/multiple_outcome_analysis.h"
+#include "recovery/outcome_model.h"
+
+namespace mend::recovery {
+
+// Runs `model`'s analysis on the failure of `context`: registers the hand at the failure as
+// frame FAILURE-HAND-<node> in the world model (the searches start there, 5.2.4) and reads
+// the tests through the failed action's MOA-ROUTINE, acquiring through the executive.
+OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context);
+
+// The patch for an identified outcome: its steps, and the actions they expand to.
+PatchPlan OutcomePatch(const OutcomeAnalysis& analysis, const core::Knowledge& knowledge);
+
+// "MOA (MHTG-OUTCOMES): HAND-ON-OBJECT true (eliminated ...); ...; outcome LEFT-TOUCH
+// identified. " — the start of a decision's explanation.
+std::string MoaSummary(const OutcomeAnalysis& analysis);
+
+class MoaRecoveryHandler : public RecordingRecoveryHandler {
+ public:
+  MoaRecoveryHandler(const OutcomeModels& models, FraOptions options = {})
+      : models_(models),
+        budget_(options.max_patches, [this](RecoveryEpisode e) { Record(std::move(e)); }) {}
+
+  core::RecoveryDecision Recover(core::RecoveryContext& context) override;
+
+  void Reset() override {
+    RecordingRecoveryHandler::Reset();
+    budget_.Reset();
+  }
+
+ private:
+  const OutcomeModels& models_;
+  PatchBudget budget_;
+};
+
+}  // namespace mend::recovery
+
+#endif  // MEND_RECOVERY_MOA_RECOVERY_HANDLER_H_

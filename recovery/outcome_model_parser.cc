@@ -1,0 +1,410 @@
+#include "recovery/outcome_model_parser.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "core/kb/sexpr.h"
+#include "core/kb/symbol.h"
+#include "core/suggest.h"
+
+namespace mend::recovery {
+namespace {
+
+using core::SExpr;
+using core::SourceLocation;
+
+const std::vector<std::string>& ClauseNames() {
+  static const std::vector<std::string> names = {"ACTION",  "APPLIES-TO",   "OUTCOMES", "FEEDBACK",
+                                                 "ACQUIRE", "ACQUIRE-WHEN", "RECOVERY"};
+  return names;
+}
+
+std::string AtLine(const SourceLocation& at) {
+  return "line " + std::to_string(at.line) + ":" + std::to_string(at.column);
+}
+
+std::string ParamText(const std::vector<std::string>& params) {
+  std::string text = "(";
+  for (std::size_t i = 0; i < params.size(); ++i) text += (i ? " " : "") + params[i];
+  return text + ")";
+}
+
+bool IsName(const SExpr& e) {
+  return e.is_atom() && core::ClassifySymbol(e.atom) == core::SymbolKind::kName;
+}
+
+bool Contains(const std::vector<std::string>& names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Reads one (OUTCOME-MODEL NAME clause...) form, reporting every error it has.
+class ModelReader {
+ public:
+  ModelReader(const std::string& file, std::vector<core::Diagnostic>* diagnostics)
+      : file_(file), diagnostics_(diagnostics) {}
+
+  // The model, or nothing when the form has an error; `*named` is set when it had a name.
+  std::optional<OutcomeModel> Read(const SExpr& form, bool* named) {
+    *named = false;
+    const std::size_t before = diagnostics_->size();
+    if (!ReadHead(form)) return std::nullopt;
+    *named = true;
+    std::map<std::string, std::vector<const SExpr*>> clauses;
+    for (std::size_t i = 2; i < form.items.size(); ++i) {
+      const SExpr& clause = form.items[i];
+      if (!clause.is_list() || clause.items.empty() || !clause.items.front().is_atom()) {
+        Error(clause, "expected a clause such as (OUTCOMES O1 O2 ...), found '" +
+                          core::ToString(clause) + "'");
+      } else if (!Contains(ClauseNames(), clause.items.front().atom)) {
+        const std::string& head = clause.items.front().atom;
+        Error(clause.items.front(),
+              "unknown clause '" + head + "'" + core::DidYouMean(head, ClauseNames()));
+      } else {
+        clauses[clause.items.front().atom].push_back(&clause);
+      }
+    }
+    const SExpr* action = Once(clauses["ACTION"]);
+    if (action != nullptr) action_ok_ = ReadAction(*action);
+    if (const SExpr* applies = Once(clauses["APPLIES-TO"])) {
+      ReadNames(*applies, "a failure reason name", "reason", &model_.applies_to,
+                &model_.applies_to_where);
+    }
+    const SExpr* outcomes = Once(clauses["OUTCOMES"]);
+    if (outcomes != nullptr) {
+      outcomes_ok_ =
+          ReadNames(*outcomes, "an outcome name", "outcome", &model_.outcomes, &outcome_where_);
+    }
+    if (action == nullptr) Error(model_.where, "outcome model '" + model_.name + "' has no ACTION");
+    if (outcomes == nullptr) {
+      Error(model_.where, "outcome model '" + model_.name + "' has no OUTCOMES");
+    }
+    for (std::size_t i = 2; i < form.items.size(); ++i) {  // tests in file order
+      const SExpr& clause = form.items[i];
+      if (!clause.is_list() || clause.items.empty()) continue;
+      const std::string& head = clause.items.front().atom;
+      if (head == "FEEDBACK") ReadTest(clause, OutcomeTest::Kind::kFeedback);
+      if (head == "ACQUIRE") ReadTest(clause, OutcomeTest::Kind::kAcquire);
+    }
+    for (const SExpr* clause : clauses["ACQUIRE-WHEN"]) ReadRule(*clause);
+    for (const SExpr* clause : clauses["RECOVERY"]) ReadRecovery(*clause);
+    for (std::size_t i = 0; i < model_.outcomes.size(); ++i) {
+      if (model_.RecoveryOf(model_.outcomes[i]) != nullptr) continue;
+      Error(outcome_where_[i], "outcome '" + model_.outcomes[i] +
+                                   "' has no RECOVERY (write (RECOVERY " + model_.outcomes[i] +
+                                   " NULL-PLAN) for none)");
+    }
+    if (diagnostics_->size() != before) return std::nullopt;
+    return model_;
+  }
+
+  const OutcomeModel& model() const { return model_; }
+
+ private:
+  void Error(const SourceLocation& at, std::string message) {
+    diagnostics_->push_back(core::MakeError(at, std::move(message)));
+  }
+  void Error(const SExpr& at, std::string message) {
+    Error(core::LocationOf(at, file_), std::move(message));
+  }
+
+  bool ReadHead(const SExpr& form) {
+    const std::string shape = "a top-level form is (OUTCOME-MODEL NAME clause...)";
+    if (form.items.empty() || !form.items.front().is_atom()) {
+      Error(form, shape);
+      return false;
+    }
+    const SExpr& head = form.items.front();
+    if (head.atom != "OUTCOME-MODEL") {
+      Error(head,
+            shape + ", not '" + head.atom + "'" + core::DidYouMean(head.atom, {"OUTCOME-MODEL"}));
+      return false;
+    }
+    if (form.items.size() < 2) {
+      Error(head, "OUTCOME-MODEL needs a name and its clauses");
+      return false;
+    }
+    if (!IsName(form.items[1])) {
+      Error(form.items[1], "expected a model name (an upper-case name), found '" +
+                               core::ToString(form.items[1]) + "'");
+      return false;
+    }
+    model_.name = form.items[1].atom;
+    model_.where = core::LocationOf(form.items[1], file_);
+    return true;
+  }
+
+  // The first of `clauses` (null when none); the others are reported as given twice.
+  const SExpr* Once(const std::vector<const SExpr*>& clauses) {
+    for (std::size_t i = 1; i < clauses.size(); ++i) {
+      Error(*clauses[i], clauses[i]->items.front().atom + " is given twice; first at " +
+                             AtLine(core::LocationOf(*clauses[0], file_)));
+    }
+    return clauses.empty() ? nullptr : clauses.front();
+  }
+
+  bool ReadAction(const SExpr& clause) {
+    const std::vector<SExpr>& items = clause.items;
+    if (items.size() != 3) {
+      Error(items.front(),
+            "ACTION takes an action name and a parameter list, e.g. (ACTION "
+            "MOVE-HAND-TO-GRASP (rock)); got " +
+                std::to_string(items.size() - 1) + " element(s)");
+      return false;
+    }
+    bool ok = true;
+    if (!IsName(items[1])) {
+      Error(items[1], "expected an action name (an upper-case name), found '" +
+                          core::ToString(items[1]) + "'");
+      ok = false;
+    }
+    model_.action = items[1].atom;
+    model_.action_where = core::LocationOf(items[1], file_);
+    if (!items[2].is_list()) {
+      Error(items[2], "expected a parenthesised parameter list such as (rock), found '" +
+                          items[2].atom + "'");
+      return false;
+    }
+    for (const SExpr& param : items[2].items) {
+      if (!param.is_atom() || core::ClassifySymbol(param.atom) != core::SymbolKind::kParameter) {
+        Error(param, "parameter '" + core::ToString(param) + "' must be a lower-case name");
+        ok = false;
+      } else if (Contains(model_.params, param.atom)) {
+        Error(param, "parameter '" + param.atom + "' is declared twice");
+        ok = false;
+      } else {
+        model_.params.push_back(param.atom);
+      }
+    }
+    return ok;
+  }
+
+  // The names of an OUTCOMES or APPLIES-TO clause: at least one, each once.
+  bool ReadNames(const SExpr& clause, std::string_view what, std::string_view noun,
+                 std::vector<std::string>* names, std::vector<SourceLocation>* where) {
+    const std::string& head = clause.items.front().atom;
+    if (clause.items.size() < 2) {
+      Error(clause.items.front(), head + " needs at least one " + std::string(noun) + " name");
+      return false;
+    }
+    bool ok = true;
+    for (std::size_t i = 1; i < clause.items.size(); ++i) {
+      const SExpr& item = clause.items[i];
+      if (!IsName(item)) {
+        Error(item, "expected " + std::string(what) + " (an upper-case name), found '" +
+                        core::ToString(item) + "'");
+        ok = false;
+      } else if (Contains(*names, item.atom)) {
+        Error(item, std::string(noun) + " '" + item.atom + "' is listed twice");
+        ok = false;
+      } else {
+        names->push_back(item.atom);
+        where->push_back(core::LocationOf(item, file_));
+      }
+    }
+    return ok;
+  }
+
+  void ReadTest(const SExpr& clause, OutcomeTest::Kind kind) {
+    const bool acquire = kind == OutcomeTest::Kind::kAcquire;
+    const std::vector<SExpr>& items = clause.items;
+    const std::size_t first_entry = acquire ? 3 : 2;
+    if (items.size() < first_entry) {
+      Error(items.front(), items.front().atom + " needs a test name, " +
+                               (acquire ? "a cost " : "") + "and one entry per outcome");
+      return;
+    }
+    if (!IsName(items[1])) {
+      Error(items[1],
+            "expected a test name (an upper-case name), found '" + core::ToString(items[1]) + "'");
+      return;
+    }
+    OutcomeTest test;
+    test.name = items[1].atom;
+    test.kind = kind;
+    test.where = core::LocationOf(items[1], file_);
+    if (acquire) ReadCost(items[2], &test.cost);
+    for (std::size_t i = first_entry; i < items.size(); ++i) {
+      const std::string text = core::ToString(items[i]);
+      if (text == "1" || text == "-1" || text == "0") {
+        test.entries.push_back(std::stoi(text));
+      } else {
+        Error(items[i], "expected an entry 1, -1 or 0, found '" + text + "'");
+        test.entries.push_back(0);
+      }
+    }
+    const std::size_t wanted = model_.outcomes.size();
+    if (outcomes_ok_ && test.entries.size() != wanted) {
+      const std::string message = "expected " + std::to_string(wanted) +
+                                  " entries (one per outcome), found " +
+                                  std::to_string(test.entries.size());
+      if (test.entries.size() < wanted) Error(items[1], message);
+      if (test.entries.size() > wanted) Error(items[first_entry + wanted], message);
+    }
+    const int previous = model_.TestIndex(test.name);
+    if (previous >= 0) {
+      Error(items[1], "test '" + test.name + "' is defined twice; first defined at " +
+                          AtLine(model_.tests[previous].where));
+      return;
+    }
+    model_.tests.push_back(std::move(test));
+  }
+
+  void ReadCost(const SExpr& item, double* cost) {
+    double value = 0;
+    bool ok = item.is_atom() && !item.atom.empty();
+    if (ok) {
+      const char* end = item.atom.data() + item.atom.size();
+      const auto [stop, error] = std::from_chars(item.atom.data(), end, value);
+      ok = error == std::errc() && stop == end && std::isfinite(value) && value > 0;
+    }
+    if (!ok) {
+      Error(item, "expected a cost (a positive number), found '" + core::ToString(item) + "'");
+      return;
+    }
+    *cost = value;
+  }
+
+  // Reports `item` unless it names an outcome of the model.
+  bool CheckOutcome(const SExpr& item) {
+    if (!IsName(item)) {
+      Error(item,
+            "expected an outcome name (an upper-case name), found '" + core::ToString(item) + "'");
+      return false;
+    }
+    if (model_.OutcomeIndex(item.atom) >= 0) return true;
+    if (!model_.outcomes.empty()) {  // else: no OUTCOMES, reported once
+      Error(item, "'" + item.atom + "' is not an outcome of " + model_.name +
+                      core::DidYouMean(item.atom, model_.outcomes));
+    }
+    return false;
+  }
+
+  void ReadRule(const SExpr& clause) {
+    const std::vector<SExpr>& items = clause.items;
+    if (items.size() < 3) {
+      Error(items.front(), "ACQUIRE-WHEN needs an ACQUIRE test and at least one outcome");
+      return;
+    }
+    AcquireRule rule;
+    rule.test = core::ToString(items[1]);
+    rule.where = core::LocationOf(items[1], file_);
+    const int index = model_.TestIndex(rule.test);
+    if (index >= 0 && model_.tests[index].kind == OutcomeTest::Kind::kFeedback) {
+      Error(items[1], "'" + rule.test + "' is a FEEDBACK test: ACQUIRE-WHEN names an ACQUIRE " +
+                          "test (feedback is read without acting)");
+    } else if (index < 0) {
+      std::vector<std::string> acquired;
+      for (const OutcomeTest& test : model_.tests) {
+        if (test.kind == OutcomeTest::Kind::kAcquire) acquired.push_back(test.name);
+      }
+      Error(items[1], "'" + rule.test + "' is not an ACQUIRE test of " + model_.name +
+                          core::DidYouMean(rule.test, acquired));
+    }
+    for (std::size_t i = 2; i < items.size(); ++i) {
+      if (CheckOutcome(items[i])) rule.if_any.push_back(items[i].atom);
+    }
+    model_.rules.push_back(std::move(rule));
+  }
+
+  void ReadRecovery(const SExpr& clause) {
+    const std::vector<SExpr>& items = clause.items;
+    if (items.size() < 2) {
+      Error(items.front(), "RECOVERY needs an outcome and its steps (NULL-PLAN for none)");
+      return;
+    }
+    if (!CheckOutcome(items[1])) return;
+    OutcomeRecovery recovery;
+    recovery.outcome = items[1].atom;
+    recovery.where = core::LocationOf(items[1], file_);
+    if (const OutcomeRecovery* first = model_.RecoveryOf(recovery.outcome)) {
+      Error(items[1], "RECOVERY of " + recovery.outcome + " is given twice; first at " +
+                          AtLine(first->where));
+      return;
+    }
+    if (items.size() == 2) {
+      Error(clause, "RECOVERY of " + recovery.outcome + " needs steps, or NULL-PLAN for none");
+    }
+    for (std::size_t i = 2; i < items.size(); ++i) {
+      const SExpr& name = items[i];
+      if (!IsName(name)) {
+        Error(name,
+              "expected a step (an action or plan name), found '" + core::ToString(name) + "'");
+        continue;
+      }
+      if (name.atom == core::kNullPlan) {
+        if (items.size() > 3) Error(name, "NULL-PLAN stands alone: it means no steps");
+        continue;
+      }
+      core::Step step{name.atom, {}, core::LocationOf(name, file_)};
+      if (i + 1 < items.size() && items[i + 1].is_list()) {
+        for (const SExpr& arg : items[++i].items) {
+          if (CheckArgument(step.name, arg)) step.args.push_back(arg.atom);
+        }
+      }
+      recovery.steps.push_back(std::move(step));
+    }
+    model_.recoveries.push_back(std::move(recovery));
+  }
+
+  // A step argument: one of the ACTION's parameters or FAILURE-HAND.
+  bool CheckArgument(const std::string& step, const SExpr& arg) {
+    if (!arg.is_atom()) {
+      Error(arg, "expected a symbol, found the list '" + core::ToString(arg) + "'");
+      return false;
+    }
+    if (arg.atom == kFailureHand || Contains(model_.params, arg.atom)) return true;
+    if (!action_ok_) return false;
+    std::vector<std::string> allowed = model_.params;
+    allowed.emplace_back(kFailureHand);
+    Error(arg, "argument '" + arg.atom + "' of " + step + " is neither a parameter of " +
+                   model_.action + " " + ParamText(model_.params) + " nor FAILURE-HAND" +
+                   core::DidYouMean(arg.atom, allowed));
+    return false;
+  }
+
+  const std::string& file_;
+  std::vector<core::Diagnostic>* diagnostics_;
+  OutcomeModel model_;
+  std::vector<SourceLocation> outcome_where_;
+  bool action_ok_ = false;
+  bool outcomes_ok_ = false;
+};
+
+void SortByLocation(std::vector<core::Diagnostic>* diagnostics) {
+  std::stable_sort(diagnostics->begin(), diagnostics->end(),
+                   [](const core::Diagnostic& a, const core::Diagnostic& b) {
+                     return std::tie(a.location.file, a.location.line, a.location.column) <
+                            std::tie(b.location.file, b.location.line, b.location.column);
+                   });
+}
+
+}  // namespace
+
+core::Parsed<OutcomeModels> ParseOutcomeModels(std::string_view text, const std::string& file) {
+  core::Parsed<OutcomeModels> parsed;
+  OutcomeModels models;
+  std::map<std::string, SourceLocation> names;
+  for (const SExpr& form : core::ReadSExprs(text, file, &parsed.diagnostics)) {
+    ModelReader reader(file, &parsed.diagnostics);
+    bool named = false;
+    std::optional<OutcomeModel> model = reader.Read(form, &named);
+    if (!named) continue;
+    const auto [first, inserted] = names.try_emplace(reader.model().name, reader.model().where);
+    if (!inserted) {
+      parsed.diagnostics.push_back(
+          core::MakeError(reader.model().where, "outcome model '" + reader.model().name +
+                                                    "' is defined twice; first defined at " +
+                                                    AtLine(first->second)));
+    } else if (model) {
+      models.models.push_back(std::move(*model));
+    }
+  }
+  SortByLocation(&parsed.diagnostics);
+  if (!core::HasErrors(parsed.diagnostics)) parsed.value = std::move(models);
+  return parsed;
+}
+
+}  // namespace mend::recovery

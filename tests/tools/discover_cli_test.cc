@@ -1,0 +1,115 @@
+// Tests for tools/cmd_discover.cc and tools/discovery_report.cc, through the binary.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/tools/cli_runner.h"
+
+namespace mend::tools {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::RunMend;
+
+std::string TempDir() {
+  auto dir =
+      std::filesystem::temp_directory_path() / ("mend_discover_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
+  const std::string out = TempDir() + "/small";
+  auto result = RunMend(
+      "discover --action move-hand-to-grasp --trials 4 --seed 5 --jobs 2 --out '" + out + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("discover: 4/4 trials ("));
+  EXPECT_THAT(result.output, HasSubstr("moa_accuracy: "));
+  const nlohmann::json json = nlohmann::json::parse(ReadText(out + "/discovery.json"));
+  for (const char* key : {"trials", "seed", "action", "model", "distributions", "frequencies",
+                          "empirical_matrix", "derived_matrix", "contradictions", "uncatalogued",
+                          "confusion", "moa_accuracy", "moa_cases", "min_tests", "records"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["trials"], 4);
+  EXPECT_EQ(json["seed"], 5);
+  EXPECT_EQ(json["action"], "MOVE-HAND-TO-GRASP");
+  EXPECT_EQ(json["model"], "MHTG-OUTCOMES");
+  EXPECT_TRUE(json["frequencies"].contains("uncatalogued"));
+  EXPECT_TRUE(json["frequencies"].contains("no-failure"));
+  EXPECT_TRUE(json["frequencies"].contains("LEFT-TOUCH"));
+  int total = 0;
+  for (const auto& [label, count] : json["frequencies"].items()) total += count.get<int>();
+  EXPECT_EQ(total, 4);
+  EXPECT_EQ(json["empirical_matrix"]["HAND-ON-OBJECT"]["LEFT-TOUCH"].size(), 3u);
+  EXPECT_TRUE(json["derived_matrix"]["VISION"].contains("OUTSIDE-GRASP"));
+  EXPECT_TRUE(json["min_tests"].contains("sufficient"));
+  ASSERT_EQ(json["records"].size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const nlohmann::json& r = json["records"][i];
+    EXPECT_EQ(r["index"], i);
+    for (const char* key :
+         {"seed", "sampled", "label", "description", "tests", "identified", "tests_run"}) {
+      EXPECT_TRUE(r.contains(key)) << key;
+    }
+  }
+  const std::string summary = ReadText(out + "/summary.md");
+  EXPECT_THAT(summary, HasSubstr("# Outcome discovery: MOVE-HAND-TO-GRASP"));
+  EXPECT_THAT(summary, HasSubstr("discover --action move-hand-to-grasp --trials 4 --seed 5"));
+  EXPECT_THAT(summary, HasSubstr("## Derived matrix next to the shipped one"));
+  EXPECT_THAT(summary, HasSubstr("## Confusion matrix"));
+  EXPECT_THAT(summary, HasSubstr("## Minimum test set"));
+}
+
+TEST(DiscoverCliTest, UnknownActionIsBadInputWithASuggestion) {
+  const std::string out = TempDir() + "/bad_action";
+  auto result = RunMend("discover --action move-hand-to-grsp --trials 4 --out '" + out + "'");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("--action move-hand-to-grsp: unknown action; did you mean "
+                                       "'move-hand-to-grasp'?"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(DiscoverCliTest, TooFewTrialsIsBadInput) {
+  auto result =
+      RunMend("discover --action move-hand-to-grasp --trials 0 --out '" + TempDir() + "/zero'");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("--trials 0: must be at least 1"));
+}
+
+TEST(DiscoverCliTest, BadJobsIsBadInput) {
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 1 --jobs 0 --out '" +
+                        TempDir() + "/jobs'");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("--jobs 0: must be at least 1"));
+}
+
+TEST(DiscoverCliTest, OutputThatIsAFileIsBadInputAndLeftAlone) {
+  const std::string file = TempDir() + "/a_file";
+  std::ofstream(file) << "keep me\n";
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 1 --out '" + file + "'");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("exists and is not a directory"));
+  EXPECT_EQ(ReadText(file), "keep me\n");
+}
+
+TEST(DiscoverCliTest, MissingOptionsAreBadInput) {
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 2");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("--out is required"));
+}
+
+}  // namespace
+}  // namespace mend::tools
