@@ -1,6 +1,7 @@
 #include "tools/cmd_tests_min.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "recovery/outcome_model_parser.h"
 #include "recovery/test_matrix.h"
 #include "recovery/test_policy.h"
 #include "recovery/test_selection.h"
@@ -25,6 +27,7 @@ struct TestsMinOptions {
   bool priors = false;
   bool greedy = false;
   std::string json;
+  std::string model;  // for an outcome-model file
 };
 
 struct TestsMinResult {
@@ -33,11 +36,42 @@ struct TestsMinResult {
   std::optional<recovery::TestPolicy> policy;
 };
 
+// The matrix of an outcome-model file (core/knowledge/outcomes/*.kb): the model named --model,
+// or the file's only one; every test, feedback and information-gathering, with their costs.
+recovery::TestMatrix LoadModelMatrix(const TestsMinOptions& options, const std::string& text) {
+  core::Parsed<recovery::OutcomeModels> models = recovery::ParseOutcomeModels(text, options.file);
+  if (!models.ok()) throw UsageError(core::FormatDiagnostic(models.diagnostics.front()));
+  const std::vector<recovery::OutcomeModel>& all = models.value->models;
+  const recovery::OutcomeModel* model = nullptr;
+  std::string names;
+  for (const recovery::OutcomeModel& m : all) names += (names.empty() ? "" : ", ") + m.name;
+  if (!options.model.empty()) {
+    model = models.value->FindByName(options.model);
+    if (model == nullptr) {
+      throw UsageError(options.file + ": error: no outcome model " + options.model +
+                       " (the file has " + names + ")");
+    }
+  } else if (all.size() == 1) {
+    model = &all.front();
+  } else {
+    throw UsageError(options.file + ": error: " + std::to_string(all.size()) + " outcome models (" +
+                     names + "); choose one with --model");
+  }
+  return recovery::WithObjective(model->Matrix(), options.costs, options.priors);
+}
+
 recovery::TestMatrix LoadMatrix(const TestsMinOptions& options) {
   std::ifstream in(options.file, std::ios::binary);
   if (!in) throw UsageError(options.file + ": error: cannot open test matrix file");
   std::stringstream text;
   text << in.rdbuf();
+  if (std::filesystem::path(options.file).extension() == ".kb") {
+    if (options.priors) throw UsageError(options.file + ": error: outcome models have no priors");
+    return LoadModelMatrix(options, text.str());
+  }
+  if (!options.model.empty()) {
+    throw UsageError("--model " + options.model + ": only for outcome-model (.kb) files");
+  }
   recovery::TestMatrixLoad load = recovery::ParseTestMatrix(text.str(), options.file);
   if (!load.matrix) throw UsageError(load.error);
   if (options.costs && !load.matrix->has_costs) {
@@ -154,8 +188,14 @@ void AddTestsMinCommand(CLI::App* app, const GlobalOptions* /*global*/, int* exi
       "row outcome names, first column test names, entries 1 (must be true), -1 (must be "
       "false), 0 (either); optional 'cost' column and 'prior' row. Prints whether the matrix "
       "is sufficient (else the pairs no test separates), a minimum test set proven optimal by "
-      "branch and bound, and the test policy of least expected cost as a decision tree.");
-  command->add_option("FILE", options->file, "Test matrix (.csv)")->required();
+      "branch and bound, and the test policy of least expected cost as a decision tree. FILE "
+      "may also be an outcome model (core/knowledge/outcomes/*.kb): its feedback tests and "
+      "information-gathering actions, with their costs.\n"
+      "Example: mend tests-min core/knowledge/outcomes/move_hand_to_grasp.kb --costs");
+  command->add_option("FILE", options->file, "Test matrix (.csv) or outcome model (.kb)")
+      ->required();
+  command->add_option("--model", options->model,
+                      "The outcome model of a .kb file with several (by name)");
   command->add_flag("--costs", options->costs,
                     "Minimise total cost (the 'cost' column) instead of the number of tests");
   command->add_flag("--priors", options->priors,

@@ -2,6 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
 #include "tests/tools/cli_runner.h"
 
 namespace mend::tools {
@@ -55,6 +59,30 @@ TEST(MendCliTest, BadDataDirIsBadInput) {
 TEST(MendCliTest, UnknownSubcommandIsBadInput) {
   auto result = RunMend("frobnicate");
   EXPECT_EQ(result.exit_code, 2);
+}
+
+TEST(MendCliTest, CheckValidatesTheShippedKnowledgeAndOutcomeModels) {
+  auto result = RunMend("check");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("mend check: 6 files valid"));
+}
+
+TEST(MendCliTest, CheckFindsAnUnknownRecoveryStepOfAnOutcomeModel) {
+  const std::string root = MEND_TEST_DATA_DIR;
+  std::ifstream in(root + "/core/knowledge/outcomes/move_hand_to_grasp.kb");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string step = "SEARCH-LEFT (rock FAILURE-HAND)";
+  ASSERT_NE(text.find(step), std::string::npos);
+  text.replace(text.find(step), step.size(), "SEARCH-LEFTT (rock FAILURE-HAND)");
+  const std::string bad = "/tmp/mend_bad_outcomes.kb";
+  std::ofstream(bad) << text;
+  auto result = RunMend("check " + root + "/core/knowledge/actions.kb " + root +
+                        "/core/knowledge/plans/recovery.plan " + bad);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.output,
+              HasSubstr(bad + ":39:24: error: 'SEARCH-LEFTT' is neither an action nor a plan; "
+                              "did you mean 'SEARCH-LEFT'?"));
+  std::remove(bad.c_str());
 }
 
 }  // namespace

@@ -120,5 +120,35 @@ TEST(TestsMinCliTest, CostsWithoutCostColumnAndMissingFileAreBadInput) {
   EXPECT_THAT(missing.output, HasSubstr("/nonexistent/m.csv: error: cannot open test matrix"));
 }
 
+TEST(TestsMinCliTest, TheShippedOutcomeModelNeedsTheThesissInformationGatheringActions) {
+  const std::string model =
+      std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/move_hand_to_grasp.kb";
+  auto result = RunMend("tests-min '" + model + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(": 6 outcomes, 9 tests\nsufficient: yes"));
+  EXPECT_THAT(result.output, HasSubstr("minimum test set (sufficient): 5 test(s), proven optimal\n"
+                                       "  HAND-ON-OBJECT\n  PALM-ON-OBJECT\n  TOUCH-TEST\n"
+                                       "  LEFT-BUMP-TEST\n  RIGHT-BUMP-TEST\n"));
+  // the decision tree of least expected cost is 5.2.3's order: bumps only on the object
+  EXPECT_THAT(result.output, HasSubstr("HAND-ON-OBJECT?\n  true:  LEFT-BUMP-TEST?"));
+}
+
+TEST(TestsMinCliTest, AnOutcomeFileWithSeveralModelsNeedsModel) {
+  const std::string two =
+      WriteCsv("two.kb",
+               "(OUTCOME-MODEL A (ACTION GRASP (rock)) (OUTCOMES X Y) (ACQUIRE T 1 1 -1)\n"
+               "  (RECOVERY X NULL-PLAN) (RECOVERY Y NULL-PLAN))\n"
+               "(OUTCOME-MODEL B (ACTION GRASP (rock)) (OUTCOMES X Y) (ACQUIRE T 1 1 -1)\n"
+               "  (RECOVERY X NULL-PLAN) (RECOVERY Y NULL-PLAN))\n");
+  auto result = RunMend("tests-min '" + two + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.output, HasSubstr("2 outcome models (A, B); choose one with --model"));
+  auto chosen = RunMend("tests-min '" + two + "' --model B");
+  EXPECT_EQ(chosen.exit_code, 0) << chosen.output;
+  auto unknown = RunMend("tests-min '" + two + "' --model C");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.output, HasSubstr("no outcome model C (the file has A, B)"));
+}
+
 }  // namespace
 }  // namespace mend::tools

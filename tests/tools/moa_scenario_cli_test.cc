@@ -1,0 +1,133 @@
+// Tests for the chapter 5 scenarios (sim/scenarios.cc moa-*) through the binary: each sets up
+// its outcome in physics; policy mend sends the location error to multiple outcome analysis,
+// which runs the expected tests, identifies the outcome the ground-truth labeller saw, and
+// recovers (tools/recovery_json.cc: identified_outcome, tests_run, true_outcome).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/tools/cli_runner.h"
+
+namespace mend::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+using testing::RunMend;
+using ::testing::StartsWith;
+
+struct Expected {
+  const char* scenario;
+  const char* outcome;
+  std::vector<std::string> tests_run;
+  const char* first_patch;  // the recovery's first action, a prefix
+};
+
+void PrintTo(const Expected& expected, std::ostream* out) {
+  *out << expected.scenario;
+}
+
+const std::vector<std::string> kFeedback = {"HAND-ON-OBJECT", "PALM-ON-OBJECT", "HAND-ON-GROUND",
+                                            "LEFT-TOUCH-SENSOR", "RIGHT-TOUCH-SENSOR"};
+
+std::vector<std::string> With(std::vector<std::string> tests,
+                              const std::vector<std::string>& more) {
+  tests.insert(tests.end(), more.begin(), more.end());
+  return tests;
+}
+
+std::vector<Expected> Expectations() {
+  return {
+      {"moa-left-touch", "LEFT-TOUCH", With(kFeedback, {"LEFT-BUMP-TEST", "RIGHT-BUMP-TEST"}),
+       "SEARCH-LEFT(ROCK1, FAILURE-HAND-"},
+      {"moa-right-touch", "RIGHT-TOUCH", With(kFeedback, {"LEFT-BUMP-TEST"}),
+       "SEARCH-RIGHT(ROCK1, FAILURE-HAND-"},
+      {"moa-double-touch", "DOUBLE-TOUCH", With(kFeedback, {"LEFT-BUMP-TEST", "RIGHT-BUMP-TEST"}),
+       "MOVE-HAND-TO-GRASP-PERPENDICULAR(ROCK1, FAILURE-HAND-"},
+      {"moa-palm-touch", "PALM-TOUCH", {"HAND-ON-OBJECT", "PALM-ON-OBJECT"}, nullptr},
+      {"moa-in-grasp", "IN-GRASP", With(kFeedback, {"TOUCH-TEST"}), nullptr},
+      {"moa-outside-grasp", "OUTSIDE-GRASP", With(kFeedback, {"TOUCH-TEST"}), "APPROACH(ROCK1)"},
+      {"moa-slide-out", "SLIDE-OUT-POSITIVE", {"PISV-BUMP-TEST"}, "OPEN"},
+  };
+}
+
+class MoaScenarioCliTest : public ::testing::TestWithParam<Expected> {};
+
+TEST_P(MoaScenarioCliTest, IdentifiesItsOwnOutcomeAndRecovers) {
+  const Expected& expected = GetParam();
+  const uint64_t seed = 2;
+  const fs::path out =
+      fs::temp_directory_path() / ("mend_" + std::string(expected.scenario) + ".json");
+  auto result = RunMend("scenario " + std::string(expected.scenario) + " --seed " +
+                        std::to_string(seed) + " --json " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream in(out);
+  const json record = json::parse(in);
+  fs::remove(out);
+  EXPECT_EQ(record["policy"], "mend");  // the default of the moa-* scenarios
+  EXPECT_EQ(record["status"], "success") << record["report"];
+  EXPECT_EQ(record["identified_outcome"], expected.outcome);
+  EXPECT_EQ(record["true_outcome"], expected.outcome) << record["true_outcome_description"];
+  EXPECT_EQ(record["tests_run"], json(expected.tests_run));
+  EXPECT_EQ(record["ground_truth"]["success"], true);
+  // the episode that ran MOA: DECIDER's class, the analysis, the recovery
+  const json* moa = nullptr;
+  for (const json& episode : record["episodes"]) {
+    if (!episode["outcome_analysis"].is_null()) {
+      moa = &episode;
+      break;
+    }
+  }
+  ASSERT_NE(moa, nullptr);
+  EXPECT_EQ((*moa)["decider"], "COMPLEX");
+  EXPECT_EQ((*moa)["decision"], "patched");
+  EXPECT_EQ((*moa)["outcome_analysis"]["result"], "identified");
+  if (expected.first_patch == nullptr) {
+    EXPECT_TRUE((*moa)["patch"].empty()) << (*moa)["patch"];
+  } else {
+    ASSERT_FALSE((*moa)["patch"].empty());
+    EXPECT_THAT((*moa)["patch"][0].get<std::string>(), StartsWith(expected.first_patch));
+  }
+  // the printed record shows every test with what it eliminated
+  EXPECT_THAT(result.output, HasSubstr("multiple outcome analysis ("));
+  EXPECT_THAT(result.output, HasSubstr("identified: outcome " + std::string(expected.outcome)));
+  EXPECT_THAT(result.output, HasSubstr("status: success (policy mend"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Chapter5, MoaScenarioCliTest, ::testing::ValuesIn(Expectations()),
+                         [](const auto& info) {
+                           std::string name = info.param.scenario;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(MoaScenarioCliMiscTest, TheTestsPrintWhatTheyEliminated) {
+  auto result = RunMend("scenario moa-left-touch");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("HAND-ON-OBJECT: true ("));
+  EXPECT_THAT(result.output, HasSubstr("; eliminated PALM-TOUCH IN-GRASP OUTSIDE-GRASP\n"));
+  EXPECT_THAT(result.output, HasSubstr("ACQUIRE LEFT-BUMP-TEST: true (bump: "));
+  EXPECT_THAT(result.output, HasSubstr("; eliminated RIGHT-TOUCH\n"));
+  EXPECT_THAT(result.output, HasSubstr("true outcome at NODE-C (scoring only): LEFT-TOUCH"));
+}
+
+TEST(MoaScenarioCliMiscTest, PolicyFraOnAMoaScenarioRelocatesInstead) {
+  auto result = RunMend("scenario moa-left-touch --policy fra");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, ::testing::Not(HasSubstr("multiple outcome analysis")));
+  EXPECT_THAT(result.output, HasSubstr("patch: APPROACH(ROCK1); LOCATE-RELATIVE-TO-HAND(ROCK1)"));
+}
+
+TEST(MoaScenarioCliMiscTest, UnknownPolicyListsAllFour) {
+  auto result = RunMend("scenario moa-in-grasp --policy replan");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.output,
+              HasSubstr("--policy replan: unknown policy; expected one of none, fra, moa, mend"));
+}
+
+}  // namespace
+}  // namespace mend::tools
