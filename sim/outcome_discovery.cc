@@ -40,7 +40,7 @@ std::string DiscoveryDistributions() {
          "potentiometer offsets (sigma 0.2/0.5 mrad). Rock half extents: footprint "
          "U(0.018, 0.04) m each, half height U(0.02, 0.055) m (above 0.04 taller than the 8 cm "
          "fingers); with hand-roll a long rock: one footprint half extent U(0.064, 0.075) m "
-         "(longer than the 12 cm open hand), the other U(0.018, 0.03) m. Camera calibration "
+         "(longer than the 13 cm open hand), the other U(0.018, 0.03) m. Camera calibration "
          "error: no rotation; offset dz U(-0.005, 0.005) m and (dx, dy) small 40% (each "
          "U(-0.01, 0.01) m) or large 60% (each U(-0.1, 0.1) m); hand-roll trials always small.";
 }

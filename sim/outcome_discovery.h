@@ -23,7 +23,7 @@
 //   0.2 mrad / 0.5 mrad);
 // - the rock's half extents (m): footprint U(0.018, 0.04) x U(0.018, 0.04), half height
 //   U(0.02, 0.055) (above 0.04 the rock is taller than the 8 cm fingers); with hand-roll the
-//   rock is long: one footprint half extent U(0.064, 0.075) (longer than the 12 cm open
+//   rock is long: one footprint half extent U(0.064, 0.075) (longer than the 13 cm open
 //   hand), the other U(0.018, 0.03);
 // - the camera calibration error: no rotation, offset (dx, dy, dz) with dz U(-0.005, 0.005)
 //   (the feedback tests compare heights with the believed support and top to 15-20 mm, so

@@ -162,7 +162,10 @@ core::RecoveryDecision DiscoveryHandler::Recover(core::RecoveryContext& context)
   const std::string action = node == nullptr ? "" : node->call.action;
   const std::string failure = ToString(context.failure);
   if (action != model_.action || observation_.kind == DiscoveryObservation::Kind::kActionFailed) {
-    if (observation_.kind == DiscoveryObservation::Kind::kNotReached) {
+    // the failure that ended the plan: before the action, or after it completed (e.g. a
+    // GRASP that closed on nothing after an untriggered OUTSIDE-GRASP)
+    if (observation_.kind == DiscoveryObservation::Kind::kNotReached ||
+        observation_.kind == DiscoveryObservation::Kind::kNoFailure) {
       observation_.failure = failure;
       observation_.failed_action = action;
     }

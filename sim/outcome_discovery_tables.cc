@@ -111,6 +111,9 @@ DiscoveryTables TabulateDiscovery(const std::vector<DiscoveryRecord>& records,
   t.frequencies[kNoFailure] = 0;
   for (const DiscoveryRecord& r : records) {
     ++t.frequencies[FrequencyKey(r)];
+    if (r.kind == "no-failure" && r.observation.labelled) {
+      ++t.no_failure_truth[r.observation.label.outcome];
+    }
     if (r.kind != "action-failed") continue;
     const std::string& label = r.observation.label.outcome;
     const int o = IndexOf(t.outcomes, label);

@@ -68,6 +68,9 @@ struct DiscoveryTables {
   // label -> trials: catalogued outcomes and "uncatalogued" for failures of the action; the
   // other keys above for the rest. Every outcome of the model appears, with 0 if unseen.
   std::map<std::string, int> frequencies;
+  // no-failure trials by the truth as the action completed: an OUTSIDE-GRASP here went
+  // untriggered (thesis 4.6.4), MOA never saw it
+  std::map<std::string, int> no_failure_truth;
   std::vector<std::vector<EmpiricalCell>> empirical;            // [test][outcome]
   std::vector<std::vector<std::optional<int>>> derived;         // [test][outcome]
   std::vector<std::vector<int>> shipped;                        // [test][outcome]

@@ -142,6 +142,7 @@ nlohmann::json DiscoveryJson(const DiscoveryReportInfo& info,
   j["distributions"] = sim::DiscoveryDistributions();
   j["derived_rule"] = DerivedRuleText();
   j["frequencies"] = t.frequencies;
+  j["no_failure_truth"] = t.no_failure_truth;
   j["empirical_matrix"] = MatricesJson(t, &derived, &shipped);
   j["derived_matrix"] = derived;
   j["shipped_matrix"] = shipped;
@@ -196,6 +197,12 @@ void Frequencies(const sim::DiscoveryTables& t, int trials, std::ostringstream& 
      << Header("label", {"trials", "share"});
   for (const auto& [label, count] : t.frequencies) {
     md << Row({label, std::to_string(count), Fixed(trials ? double(count) / trials : 0, 3)});
+  }
+  if (!t.no_failure_truth.empty()) {
+    md << "\nThe no-failure trials by what really happened as the action completed (an "
+          "OUTSIDE-GRASP there went untriggered, thesis 4.6.4):";
+    for (const auto& [label, count] : t.no_failure_truth) md << " " << label << " " << count << ";";
+    md << "\n";
   }
   md << "\n";
 }

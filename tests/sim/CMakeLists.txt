@@ -10,6 +10,3 @@ mend_add_test(sim_outcome_labeller_test SOURCES outcome_labeller_test.cc LIBS me
 mend_add_test(sim_trial_test SOURCES trial_test.cc LIBS mend_sim)
 mend_add_test(sim_rock_variation_test SOURCES rock_variation_test.cc LIBS mend_sim)
 mend_add_test(sim_outcome_discovery_test SOURCES outcome_discovery_test.cc LIBS mend_discovery)
-add_executable(discovery_probe discovery_probe.cc)  # TEMPORARY
-target_link_libraries(discovery_probe PRIVATE mend_discovery)
-target_compile_definitions(discovery_probe PRIVATE MEND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
