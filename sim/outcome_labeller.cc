@@ -118,7 +118,9 @@ Look LookAt(const World& world, const RockBefore& before, const std::string& roc
       rs.lo > look.right[kSliding].hi - kFitSlack && rs.hi < look.left[kSliding].lo + kFitSlack;
   const bool beside_pads = rp.lo < look.left[kPisv].hi && rp.hi > look.left[kPisv].lo;
   const double tips = std::max(look.left[kApproach].hi, look.right[kApproach].hi);
-  const bool reached = ra.lo < tips && ra.hi > look.palm[kApproach].hi;
+  // (at least kReachPast beyond the fingertips: a pad resting on the rock's top edge is a
+  // touch, not a grasp)
+  const bool reached = ra.lo < tips - kReachPast && ra.hi > look.palm[kApproach].hi;
   look.between = fits && beside_pads && reached;
   const RobotIndex& index = world.index();
   const double separation =
@@ -134,6 +136,16 @@ Look LookAt(const World& world, const RockBefore& before, const std::string& roc
                 look.tilt);
   look.text = DescribeContacts(look.contacts) + text;
   return look;
+}
+
+// A pad resting on the rock: in contact, or its fingertip face within kRestingGap of the rock's
+// top and over it along both other axes (a guarded stop leaves a resting pad without contact
+// at that instant).
+bool OnRock(bool contact, const HandSpans& pad, const HandSpans& rock) {
+  if (contact) return true;
+  const bool over = pad[kSliding].lo < rock[kSliding].hi && pad[kSliding].hi > rock[kSliding].lo &&
+                    pad[kPisv].lo < rock[kPisv].hi && pad[kPisv].hi > rock[kPisv].lo;
+  return over && std::abs(pad[kApproach].hi - rock[kApproach].lo) <= kRestingGap;
 }
 
 OutcomeLabel Label(const std::string& outcome, const Look& look, const std::string& why = "") {
@@ -172,16 +184,20 @@ OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
   }
   if (!c.other.empty()) return Label("uncatalogued", look, "the arm on the rock: " + c.other);
   if (look.between) return Label(c.palm ? "PALM-TOUCH" : "IN-GRASP", look);
-  if (c.palm) return Label("uncatalogued", look, "palm on the rock outside the fingers");
-  if (c.left && c.right) return Label("DOUBLE-TOUCH", look);
-  // a rock under both fingers that only one touches: the hand tilted onto that one (the other
-  // finger rests a hair above the rock) — still both fingers on a rock too wide for the hand
+  // the palm on a rock beside the pads (across the sliding vector the palm is twice as wide):
+  // found by outcome discovery; not within grasp, so the thesis's catch-all OUTSIDE-GRASP
+  if (c.palm) return Label("OUTSIDE-GRASP", look, "the palm on the rock beside the pads");
+  const bool left = OnRock(c.left, look.left, look.rock);
+  const bool right = OnRock(c.right, look.right, look.rock);
+  if (left && right) return Label("DOUBLE-TOUCH", look);
+  // a rock under both fingers that only one rests on: the hand tilted onto that one — still
+  // both fingers on a rock too wide for the hand
   const Span& rs = look.rock[kSliding];
-  const bool under_both = (c.left || c.right) && rs.lo < look.right[kSliding].centre() &&
+  const bool under_both = (left || right) && rs.lo < look.right[kSliding].centre() &&
                           rs.hi > look.left[kSliding].centre();
   if (under_both) return Label("DOUBLE-TOUCH", look);
-  if (c.left) return Label("LEFT-TOUCH", look);
-  if (c.right) return Label("RIGHT-TOUCH", look);
+  if (left) return Label("LEFT-TOUCH", look);
+  if (right) return Label("RIGHT-TOUCH", look);
   return Label("OUTSIDE-GRASP", look);
 }
 

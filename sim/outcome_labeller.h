@@ -17,6 +17,11 @@ inline constexpr double kKnockedOverDeg = 25;
 // A rock whose centre moved more than this horizontally during MOVE-HAND-TO-GRASP was pushed
 // away (m). The set-ups of sim/outcome_setup.h move it at most 2 mm (PALM-TOUCH).
 inline constexpr double kPushedAway = 0.025;
+// The rock must reach this far beyond the fingertips to be between the fingers; a pad resting
+// within kRestingGap of its top counts as on it (m). Both from outcome discovery: a pad on the
+// rock's top edge read as a touch, and a guarded stop leaves a resting pad without contact.
+inline constexpr double kReachPast = 0.005;
+inline constexpr double kRestingGap = 0.002;
 // Slack when fitting the rock between the pads' inner faces (contact penetration, m).
 inline constexpr double kFitSlack = 0.004;
 // A SLIDE-OUT moved the rock at least this far to the side it went out to (m); how far it
@@ -43,9 +48,10 @@ RockBefore CaptureRock(const World& world, const std::string& rock_body = "rock1
 // At the end of MOVE-HAND-TO-GRASP: which Fig 5.2 outcome occurred, `before` captured before
 // the move. In order: knocked over, pushed away or touched by another arm part ->
 // "uncatalogued"; the rock between the fingers (within the pads' inner faces along sliding,
-// overlapping the pads along PISV, and along the approach reaching between fingertips and palm
-// face) -> PALM-TOUCH with a palm contact, else IN-GRASP; the palm on it otherwise ->
-// "uncatalogued"; then pad contacts -> DOUBLE-, LEFT-, RIGHT-TOUCH; none -> OUTSIDE-GRASP. Reads
+// overlapping the pads along PISV, and along the approach reaching kReachPast beyond the
+// fingertips) -> PALM-TOUCH with a palm contact, else IN-GRASP; the palm on it otherwise ->
+// OUTSIDE-GRASP (the palm is wider than the pads: outcome discovery found it); then pads on it
+// (OnRock) -> DOUBLE-, LEFT-, RIGHT-TOUCH; none -> OUTSIDE-GRASP. Reads
 // the current contacts (after a step or Forward); does not step. Throws ModelError if the model
 // lacks the rock, the pads or the palm.
 OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,

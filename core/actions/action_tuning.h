@@ -66,6 +66,8 @@ struct ActionTuning {
   // overshot onto the ground beside a 6 cm rock has its palm 2 cm above the rock's top.
   double on_object_tolerance = 0.02;
   double palm_on_object_tolerance = 0.012;
+  // PALM-ON-OBJECT also needs the object at least this close to as tall as the fingers (m).
+  double finger_span_margin = 0;
   double on_ground_tolerance = 0.015;
 
   // MOA information-gathering actions (5.2.3, Fig 5.6, 5.11). BUMP-TESTs lift the hand this
@@ -74,6 +76,7 @@ struct ActionTuning {
   // up to pisv_bump_distance each way, coming down every bump_step. VISION looks from the
   // approach point above the failure (look_height, look_beyond).
   double bump_lift = 0.03;
+  double touch_test_lift = 0.01;  // TOUCH-TEST lifts the hand this much before closing (m)
   double bump_above_ground = 0.02;
   double pisv_bump_distance = 0.15;
   double bump_step = 0.03;  // PISV-BUMP-TEST probes every this far (m)

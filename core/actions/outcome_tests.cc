@@ -76,6 +76,8 @@ TestReading BumpTest(int side, const MoaInput& input, const ObjectDescriptor& ob
   const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, down)));
   const double height = Tip(lowered.arm.hand, tuning)[2] - object.support_level;
   const bool bump = Saturated(lowered) && height > tuning.bump_above_ground;
+  // up again, so no pad stays pressed against the object (the fingers must open afterwards)
+  gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, over)));
   return TestReading::Read(bump, std::string(bump ? "bump" : "no bump") + ": the fingertips " +
                                      (Saturated(lowered) ? "stopped " : "came down to ") +
                                      Millimetres(height) + " above the support level, " +
@@ -83,9 +85,38 @@ TestReading BumpTest(int side, const MoaInput& input, const ObjectDescriptor& ob
                                      " of the failure");
 }
 
-// TOUCH-TEST: close until touch, read, reopen.
+// CENTRE-BUMP-TEST: up, close the fingers, down where the hand was: the closed fingertips come
+// down on an object that spans the hand (DOUBLE-TOUCH), on the ground beside one under a single
+// finger; then the fingers reopen.
+TestReading CentreBumpTest(const MoaInput& input, const ObjectDescriptor& object,
+                           InformationGatherer& gatherer, const WorldModel& world,
+                           const ActionTuning& tuning) {
+  const HandFrame& failure = input.failure_hand;
+  Vec3 up = failure.position;
+  up[2] = std::max(world.hand().frame.position[2], failure.position[2]) + tuning.bump_lift;
+  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  gatherer.Acquire(Primitive::Separate(tuning.closed_separation));
+  Vec3 down = up;
+  down[2] = object.support_level + 0.005 - tuning.fingertip_beyond_grasp * failure.approach[2];
+  const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, down)));
+  const double height = Tip(lowered.arm.hand, tuning)[2] - object.support_level;
+  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  gatherer.Acquire(Primitive::Separate(world.hand().max_separation));
+  const bool bump = Saturated(lowered) && height > tuning.bump_above_ground;
+  return TestReading::Read(bump, std::string(bump ? "bump" : "no bump") +
+                                     ": the closed fingertips " +
+                                     (Saturated(lowered) ? "stopped " : "came down to ") +
+                                     Millimetres(height) + " above the support level");
+}
+
+// TOUCH-TEST: lift the fingers off the ground, close until touch, read, reopen.
 TestReading TouchTest(InformationGatherer& gatherer, const WorldModel& world,
                       const ActionTuning& tuning) {
+  // pads pressed on the ground stall on its friction (outcome discovery: a third of IN-GRASP
+  // read false without the lift)
+  HandFrame lifted = world.hand().frame;
+  lifted.position[2] += tuning.touch_test_lift;
+  gatherer.Acquire(Primitive::MoveTo(lifted));
   const PrimitiveReply closed = gatherer.Acquire(Primitive::CloseUntilTouch());
   const bool touch =
       TouchFelt(closed.arm, tuning) && closed.arm.finger_separation >= tuning.closed_separation;
@@ -150,8 +181,15 @@ TestReading ReadHandToGraspFeedback(std::string_view test, const MoaInput& input
                                          (tip - top) * 1000, above_support * 1000));
   }
   if (test == "PALM-ON-OBJECT") {
-    return TestReading::Read(std::fabs(palm - top) <= tuning.palm_on_object_tolerance,
-                             Numbers("palm %.1f mm from the object's top", (palm - top) * 1000));
+    // the palm reaches the top of an object between the fingers before the fingertips reach
+    // its support only when the object is taller than the fingers (5.2.1): the comparison of
+    // heights does not depend on a vertical error of belief, which moves top and support alike
+    const double span = tuning.fingertip_beyond_grasp + tuning.palm_behind_grasp;
+    const bool on = std::fabs(palm - top) <= tuning.palm_on_object_tolerance &&
+                    object->height >= span - tuning.finger_span_margin;
+    return TestReading::Read(on, Numbers("palm %.1f mm from the object's top; object %.1f mm "
+                                         "tall, the fingers %.1f mm",
+                                         (palm - top) * 1000, object->height * 1000, span * 1000));
   }
   if (test == "HAND-ON-GROUND") {
     return TestReading::Read(
@@ -169,7 +207,7 @@ TestReading RunHandToGraspInformationTest(std::string_view test, const MoaInput&
                                           InformationGatherer& gatherer, WorldModel* world,
                                           const ActionTuning& tuning) {
   if (test != "TOUCH-TEST" && test != "LEFT-BUMP-TEST" && test != "RIGHT-BUMP-TEST" &&
-      test != "VISION") {
+      test != "CENTRE-BUMP-TEST" && test != "VISION") {
     return TestReading::Unknown(test);
   }
   const ObjectDescriptor* found = world->FindObject(Arg(input.call, 0));
@@ -178,6 +216,7 @@ TestReading RunHandToGraspInformationTest(std::string_view test, const MoaInput&
   if (test == "TOUCH-TEST") return TouchTest(gatherer, *world, tuning);
   if (test == "LEFT-BUMP-TEST") return BumpTest(+1, input, object, gatherer, *world, tuning);
   if (test == "RIGHT-BUMP-TEST") return BumpTest(-1, input, object, gatherer, *world, tuning);
+  if (test == "CENTRE-BUMP-TEST") return CentreBumpTest(input, object, gatherer, *world, tuning);
   if (test == "VISION") return VisionTest(input, object, gatherer, world, tuning);
   return TestReading::Unknown(test);
 }

@@ -20,7 +20,9 @@ TestReading ReadHandToGraspFeedback(std::string_view test, const MoaInput& input
 
 // TOUCH-TEST (close, read the touch sensors, reopen), LEFT-BUMP-TEST / RIGHT-BUMP-TEST (up
 // bump_lift, along / against the sliding vector by the distance between the pads' centres so
-// the other finger comes down where this one was, down: a bump above the ground is positive)
+// the other finger comes down where this one was, down: a bump above the ground is positive),
+// CENTRE-BUMP-TEST (ours: up, fingers closed, down where the hand was: a bump means the object
+// spans the hand, DOUBLE-TOUCH)
 // and VISION (the hand lifted out of the view, LOCATE: positive when the object is not between
 // where the fingers were at the failure; the new descriptor enters belief).
 TestReading RunHandToGraspInformationTest(std::string_view test, const MoaInput& input,

@@ -75,22 +75,23 @@ const std::map<std::string, bool> kFingerOnRock = {{"HAND-ON-OBJECT", true},
                                                    {"LEFT-TOUCH-SENSOR", false},
                                                    {"RIGHT-TOUCH-SENSOR", false}};
 
-TEST(MultipleOutcomeAnalysisTest, LeftTouchIsFoundByFeedbackThenBothBumpTests) {
+TEST(MultipleOutcomeAnalysisTest, LeftTouchIsFoundByFeedbackThenTheBumpTests) {
   std::map<std::string, bool> answers = kFingerOnRock;
+  answers["CENTRE-BUMP-TEST"] = false;
   answers["LEFT-BUMP-TEST"] = true;
-  answers["RIGHT-BUMP-TEST"] = false;
   ScriptedReader reader(answers);
   const OutcomeAnalysis analysis = Analyse("MHTG-OUTCOMES", &reader);
-  EXPECT_THAT(reader.asked, ElementsAre("feedback HAND-ON-OBJECT", "feedback PALM-ON-OBJECT",
-                                        "feedback HAND-ON-GROUND", "feedback LEFT-TOUCH-SENSOR",
-                                        "feedback RIGHT-TOUCH-SENSOR", "acquire LEFT-BUMP-TEST",
-                                        "acquire RIGHT-BUMP-TEST"));
+  EXPECT_THAT(reader.asked,
+              ElementsAre("feedback HAND-ON-OBJECT", "feedback PALM-ON-OBJECT",
+                          "feedback HAND-ON-GROUND", "feedback LEFT-TOUCH-SENSOR",
+                          "feedback RIGHT-TOUCH-SENSOR", "acquire CENTRE-BUMP-TEST",
+                          "acquire LEFT-BUMP-TEST"));
   ASSERT_EQ(analysis.tests_run.size(), 7u);
   EXPECT_THAT(analysis.tests_run[0].eliminated,
               ElementsAre("PALM-TOUCH", "IN-GRASP", "OUTSIDE-GRASP"));
   EXPECT_THAT(analysis.tests_run[1].eliminated, IsEmpty());
-  EXPECT_THAT(analysis.tests_run[5].eliminated, ElementsAre("RIGHT-TOUCH"));
-  EXPECT_THAT(analysis.tests_run[6].eliminated, ElementsAre("DOUBLE-TOUCH"));
+  EXPECT_THAT(analysis.tests_run[5].eliminated, ElementsAre("DOUBLE-TOUCH"));
+  EXPECT_THAT(analysis.tests_run[6].eliminated, ElementsAre("RIGHT-TOUCH"));
   EXPECT_EQ(analysis.result, OutcomeAnalysis::Result::kIdentified);
   EXPECT_EQ(analysis.identified, "LEFT-TOUCH");
   EXPECT_THAT(StepTexts(analysis.recovery), ElementsAre("SEARCH-LEFT ROCK1 FAILURE-HAND-2"));
@@ -98,25 +99,26 @@ TEST(MultipleOutcomeAnalysisTest, LeftTouchIsFoundByFeedbackThenBothBumpTests) {
             "HAND-ON-OBJECT true (eliminated PALM-TOUCH IN-GRASP OUTSIDE-GRASP);");
 }
 
-TEST(MultipleOutcomeAnalysisTest, BothBumpsMeanDoubleTouchAndAGraspAcross) {
+TEST(MultipleOutcomeAnalysisTest, AnObjectUnderTheClosedFingersIsDoubleTouchAndAGraspAcross) {
   std::map<std::string, bool> answers = kFingerOnRock;
-  answers["LEFT-BUMP-TEST"] = true;
-  answers["RIGHT-BUMP-TEST"] = true;
+  answers["CENTRE-BUMP-TEST"] = true;
   ScriptedReader reader(answers);
   const OutcomeAnalysis analysis = Analyse("MHTG-OUTCOMES", &reader);
   EXPECT_EQ(analysis.identified, "DOUBLE-TOUCH");
+  EXPECT_EQ(reader.asked.back(), "acquire CENTRE-BUMP-TEST");
   EXPECT_THAT(StepTexts(analysis.recovery),
               ElementsAre("MOVE-HAND-TO-GRASP-PERPENDICULAR ROCK1 FAILURE-HAND-2"));
 }
 
 TEST(MultipleOutcomeAnalysisTest, NoLeftBumpMeansRightTouchWithoutTheSecondBump) {
   std::map<std::string, bool> answers = kFingerOnRock;
+  answers["CENTRE-BUMP-TEST"] = false;
   answers["LEFT-BUMP-TEST"] = false;
   ScriptedReader reader(answers);
   const OutcomeAnalysis analysis = Analyse("MHTG-OUTCOMES", &reader);
   EXPECT_EQ(analysis.identified, "RIGHT-TOUCH");
   EXPECT_EQ(reader.asked.back(), "acquire LEFT-BUMP-TEST");
-  EXPECT_THAT(analysis.tests_run.back().eliminated, ElementsAre("LEFT-TOUCH", "DOUBLE-TOUCH"));
+  EXPECT_THAT(analysis.tests_run.back().eliminated, ElementsAre("LEFT-TOUCH"));
   EXPECT_THAT(StepTexts(analysis.recovery), ElementsAre("SEARCH-RIGHT ROCK1 FAILURE-HAND-2"));
 }
 
@@ -153,18 +155,18 @@ TEST(MultipleOutcomeAnalysisTest, VisionIsUsedWhenOutsideGraspRemainsAfterTheTou
 }
 
 TEST(MultipleOutcomeAnalysisTest, AnEmptyCandidateSetIsAnAnomalyWithItsRecord) {
-  // on nothing, not on the palm, not on the ground: no catalogued outcome fits
-  ScriptedReader reader(
-      {{"HAND-ON-OBJECT", false}, {"PALM-ON-OBJECT", false}, {"HAND-ON-GROUND", false}});
+  // fingertips and palm both at the object's top: no catalogued outcome fits
+  ScriptedReader reader({{"HAND-ON-OBJECT", true}, {"PALM-ON-OBJECT", true}});
   const OutcomeAnalysis analysis = Analyse("MHTG-OUTCOMES", &reader);
   EXPECT_EQ(analysis.result, OutcomeAnalysis::Result::kAnomaly);
   EXPECT_THAT(analysis.remaining, IsEmpty());
   EXPECT_THAT(analysis.recovery, IsEmpty());
   EXPECT_EQ(analysis.why,
-            "anomaly: every outcome was eliminated (HAND-ON-GROUND false removed the last, "
-            "IN-GRASP OUTSIDE-GRASP)");
-  ASSERT_EQ(analysis.tests_run.size(), 3u);
-  EXPECT_THAT(analysis.tests_run[1].eliminated, ElementsAre("PALM-TOUCH"));
+            "anomaly: every outcome was eliminated (PALM-ON-OBJECT true removed the last, "
+            "LEFT-TOUCH RIGHT-TOUCH DOUBLE-TOUCH)");
+  ASSERT_EQ(analysis.tests_run.size(), 2u);
+  EXPECT_THAT(analysis.tests_run[0].eliminated,
+              ElementsAre("PALM-TOUCH", "IN-GRASP", "OUTSIDE-GRASP"));
 }
 
 TEST(MultipleOutcomeAnalysisTest, AnInformationTestWithoutAReadingLeavesItAmbiguous) {

@@ -46,34 +46,35 @@ TEST(OutcomeModelParserTest, ParsesTheShippedMoveHandToGraspModel) {
   EXPECT_EQ(feedback,
             (std::vector<std::string>{"HAND-ON-OBJECT", "PALM-ON-OBJECT", "HAND-ON-GROUND",
                                       "LEFT-TOUCH-SENSOR", "RIGHT-TOUCH-SENSOR"}));
-  EXPECT_EQ(acquire, (std::vector<std::string>{"TOUCH-TEST", "VISION", "LEFT-BUMP-TEST",
-                                               "RIGHT-BUMP-TEST"}));
+  EXPECT_EQ(acquire, (std::vector<std::string>{"TOUCH-TEST", "VISION", "CENTRE-BUMP-TEST",
+                                               "LEFT-BUMP-TEST", "RIGHT-BUMP-TEST"}));
   const OutcomeTest& hand = m.tests[m.TestIndex("HAND-ON-OBJECT")];
   EXPECT_EQ(hand.entries, (std::vector<int>{1, 1, 1, -1, -1, -1}));
   EXPECT_EQ(hand.cost, 0);
-  EXPECT_EQ(hand.where.line, 20);
+  EXPECT_EQ(hand.where.line, 26);
   EXPECT_EQ(hand.where.column, 13);
   const OutcomeTest& bump = m.tests[m.TestIndex("LEFT-BUMP-TEST")];
   EXPECT_EQ(bump.kind, OutcomeTest::Kind::kAcquire);
-  EXPECT_EQ(bump.entries, (std::vector<int>{1, -1, 1, 0, 0, 0}));
+  EXPECT_EQ(bump.entries, (std::vector<int>{1, -1, 0, 0, 0, 0}));
   EXPECT_EQ(bump.cost, 3);
   EXPECT_EQ(m.tests[m.TestIndex("VISION")].cost, 10);
-  ASSERT_EQ(m.rules.size(), 4u);
+  ASSERT_EQ(m.rules.size(), 5u);
   EXPECT_EQ(m.rules[0].test, "TOUCH-TEST");
   EXPECT_EQ(m.rules[0].if_any, (std::vector<std::string>{"IN-GRASP", "PALM-TOUCH"}));
   EXPECT_EQ(m.rules[1].test, "VISION");
   EXPECT_EQ(m.rules[1].if_any, (std::vector<std::string>{"OUTSIDE-GRASP"}));
-  EXPECT_EQ(m.rules[2].test, "LEFT-BUMP-TEST");
-  EXPECT_EQ(m.rules[3].test, "RIGHT-BUMP-TEST");
-  EXPECT_EQ(m.rules[3].if_any,
-            (std::vector<std::string>{"LEFT-TOUCH", "RIGHT-TOUCH", "DOUBLE-TOUCH"}));
+  EXPECT_EQ(m.rules[2].test, "CENTRE-BUMP-TEST");
+  EXPECT_EQ(m.rules[2].if_any, (std::vector<std::string>{"DOUBLE-TOUCH"}));
+  EXPECT_EQ(m.rules[3].test, "LEFT-BUMP-TEST");
+  EXPECT_EQ(m.rules[4].test, "RIGHT-BUMP-TEST");
+  EXPECT_EQ(m.rules[4].if_any, (std::vector<std::string>{"LEFT-TOUCH", "RIGHT-TOUCH"}));
   ASSERT_EQ(m.recoveries.size(), 6u);
   const OutcomeRecovery* left = m.RecoveryOf("LEFT-TOUCH");
   ASSERT_NE(left, nullptr);
   ASSERT_EQ(left->steps.size(), 1u);
   EXPECT_EQ(left->steps[0].name, "SEARCH-LEFT");
   EXPECT_EQ(left->steps[0].args, (std::vector<std::string>{"rock", "FAILURE-HAND"}));
-  EXPECT_EQ(left->steps[0].location.line, 39);
+  EXPECT_EQ(left->steps[0].location.line, 50);
   ASSERT_NE(m.RecoveryOf("PALM-TOUCH"), nullptr);
   EXPECT_THAT(m.RecoveryOf("PALM-TOUCH")->steps, IsEmpty());
   const OutcomeRecovery* outside = m.RecoveryOf("OUTSIDE-GRASP");
@@ -113,16 +114,17 @@ TEST(OutcomeModelParserTest, MatrixOfTheShippedModelHasEveryTestAndTheFileEntrie
   ASSERT_TRUE(parsed.ok());
   const TestMatrix matrix = parsed.value->models.front().Matrix();
   EXPECT_EQ(matrix.NumOutcomes(), 6);
-  ASSERT_EQ(matrix.NumTests(), 9);
+  ASSERT_EQ(matrix.NumTests(), 10);
   EXPECT_EQ(matrix.tests[0], "HAND-ON-OBJECT");
-  EXPECT_EQ(matrix.tests[8], "RIGHT-BUMP-TEST");
+  EXPECT_EQ(matrix.tests[9], "RIGHT-BUMP-TEST");
   EXPECT_EQ(matrix.entries[0], (std::vector<int>{1, 1, 1, -1, -1, -1}));
-  EXPECT_EQ(matrix.entries[3], (std::vector<int>{0, -1, -1, 0, 0, -1}));
+  EXPECT_EQ(matrix.entries[3], (std::vector<int>{0, -1, 0, 0, 0, -1}));
   EXPECT_EQ(matrix.entries[5], (std::vector<int>{0, 0, 0, 1, 1, -1}));
-  EXPECT_EQ(matrix.entries[7], (std::vector<int>{1, -1, 1, 0, 0, 0}));
+  EXPECT_EQ(matrix.entries[7], (std::vector<int>{-1, -1, 1, 0, 0, 0}));  // CENTRE-BUMP-TEST
+  EXPECT_EQ(matrix.entries[8], (std::vector<int>{1, -1, 0, 0, 0, 0}));   // LEFT-BUMP-TEST
   EXPECT_EQ(matrix.costs,
             (std::vector<double>{kFeedbackMatrixCost, kFeedbackMatrixCost, kFeedbackMatrixCost,
-                                 kFeedbackMatrixCost, kFeedbackMatrixCost, 2, 10, 3, 3}));
+                                 kFeedbackMatrixCost, kFeedbackMatrixCost, 2, 10, 3, 3, 3}));
   EXPECT_TRUE(matrix.has_costs);
   EXPECT_EQ(matrix.priors, (std::vector<double>(6, 1.0)));
   EXPECT_FALSE(matrix.has_priors);

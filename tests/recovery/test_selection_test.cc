@@ -162,10 +162,10 @@ TEST(TestSelectionTest, ShippedMoveHandToGraspMatrixIsNotSufficient) {
   const TestMatrix& m = *load.matrix;
   ASSERT_EQ(m.NumOutcomes(), 6);
   ASSERT_EQ(m.NumTests(), 5);
-  // feedback cannot tell the three touches apart, nor IN-GRASP from OUTSIDE-GRASP (Fig 5.4):
-  // that is what the information-gathering actions of Fig 5.6 are for
+  // feedback cannot tell the three touches apart, nor OUTSIDE-GRASP from PALM-TOUCH and
+  // IN-GRASP (Fig 5.4 as physics corrected it): what the actions of Fig 5.6 are for
   EXPECT_FALSE(IsSufficient(m));
-  EXPECT_EQ(UnseparatedPairs(m), (std::vector<Pair>{{0, 1}, {0, 2}, {1, 2}, {4, 5}}));
+  EXPECT_EQ(UnseparatedPairs(m), (std::vector<Pair>{{0, 1}, {0, 2}, {1, 2}, {3, 5}, {4, 5}}));
   TestSelection selection = MinimumTestSet(m);
   EXPECT_TRUE(selection.optimal);
   ASSERT_EQ(selection.tests, (std::vector<int>{0, 1}));

@@ -108,15 +108,17 @@ TEST(OutcomeLabellerTest, RockHeldBetweenThePadsIsNoSlideOut) {
       << label.description;
 }
 
-TEST(OutcomeLabellerTest, PalmOnTheRockOutsideTheFingersIsUncatalogued) {
+TEST(OutcomeLabellerTest, PalmOnTheRockBesideThePadsIsOutsideGrasp) {
   World world(testing::MjcfPath("pickup.xml"));
   SetUpOutcome(&world, OutcomeCase::kInGrasp);
   // the hand points down at (0.6, 0, 0.03), its palm face 5.5 cm up and 8 cm wide along y:
   // the rock beyond the left pad's outer face (6.7 cm), its top 1 mm into the palm
   PoseRock(&world, {0.6, 0.095, 0.056}, 0);
   const OutcomeLabel label = LabelMoveHandToGrasp(world, CaptureRock(world));
-  EXPECT_EQ(label.outcome, "uncatalogued") << label.description;
-  EXPECT_NE(label.description.find("palm on the rock outside the fingers"), std::string::npos)
+  EXPECT_EQ(label.outcome, "OUTSIDE-GRASP") << label.description;
+  EXPECT_NE(label.description.find("the palm on the rock beside the pads; contacts with the "
+                                   "rock: palm"),
+            std::string::npos)
       << label.description;
 }
 

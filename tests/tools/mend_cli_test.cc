@@ -80,7 +80,7 @@ TEST(MendCliTest, CheckFindsAnUnknownRecoveryStepOfAnOutcomeModel) {
                         "/core/knowledge/plans/recovery.plan " + bad);
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.output,
-              HasSubstr(bad + ":39:24: error: 'SEARCH-LEFTT' is neither an action nor a plan; "
+              HasSubstr(bad + ":50:24: error: 'SEARCH-LEFTT' is neither an action nor a plan; "
                               "did you mean 'SEARCH-LEFT'?"));
   std::remove(bad.c_str());
 }

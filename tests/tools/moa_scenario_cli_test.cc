@@ -42,13 +42,16 @@ std::vector<std::string> With(std::vector<std::string> tests,
 
 std::vector<Expected> Expectations() {
   return {
-      {"moa-left-touch", "LEFT-TOUCH", With(kFeedback, {"LEFT-BUMP-TEST", "RIGHT-BUMP-TEST"}),
+      {"moa-left-touch", "LEFT-TOUCH", With(kFeedback, {"CENTRE-BUMP-TEST", "LEFT-BUMP-TEST"}),
        "SEARCH-LEFT(ROCK1, FAILURE-HAND-"},
-      {"moa-right-touch", "RIGHT-TOUCH", With(kFeedback, {"LEFT-BUMP-TEST"}),
+      {"moa-right-touch", "RIGHT-TOUCH", With(kFeedback, {"CENTRE-BUMP-TEST", "LEFT-BUMP-TEST"}),
        "SEARCH-RIGHT(ROCK1, FAILURE-HAND-"},
-      {"moa-double-touch", "DOUBLE-TOUCH", With(kFeedback, {"LEFT-BUMP-TEST", "RIGHT-BUMP-TEST"}),
+      {"moa-double-touch", "DOUBLE-TOUCH", With(kFeedback, {"CENTRE-BUMP-TEST"}),
        "MOVE-HAND-TO-GRASP-PERPENDICULAR(ROCK1, FAILURE-HAND-"},
-      {"moa-palm-touch", "PALM-TOUCH", {"HAND-ON-OBJECT", "PALM-ON-OBJECT"}, nullptr},
+      {"moa-palm-touch",
+       "PALM-TOUCH",
+       {"HAND-ON-OBJECT", "PALM-ON-OBJECT", "LEFT-TOUCH-SENSOR", "RIGHT-TOUCH-SENSOR", "TOUCH-TEST"},
+       nullptr},
       {"moa-in-grasp", "IN-GRASP", With(kFeedback, {"TOUCH-TEST"}), nullptr},
       {"moa-outside-grasp", "OUTSIDE-GRASP", With(kFeedback, {"TOUCH-TEST"}), "APPROACH(ROCK1)"},
       {"moa-slide-out", "SLIDE-OUT-POSITIVE", {"PISV-BUMP-TEST"}, "OPEN"},
@@ -111,6 +114,7 @@ TEST(MoaScenarioCliMiscTest, TheTestsPrintWhatTheyEliminated) {
   EXPECT_THAT(result.output, HasSubstr("HAND-ON-OBJECT: true ("));
   EXPECT_THAT(result.output, HasSubstr("; eliminated PALM-TOUCH IN-GRASP OUTSIDE-GRASP\n"));
   EXPECT_THAT(result.output, HasSubstr("ACQUIRE LEFT-BUMP-TEST: true (bump: "));
+  EXPECT_THAT(result.output, HasSubstr("ACQUIRE CENTRE-BUMP-TEST: false (no bump: "));
   EXPECT_THAT(result.output, HasSubstr("; eliminated RIGHT-TOUCH\n"));
   EXPECT_THAT(result.output, HasSubstr("true outcome at NODE-C (scoring only): LEFT-TOUCH"));
 }

@@ -40,7 +40,7 @@ TEST(TestsMinCliTest, ShippedMatrixPrintsItsMinimumTestSetAndPolicy) {
   auto result = RunMend("tests-min '" + kShipped + "'");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("6 outcomes, 5 tests\n"
-                                       "sufficient: no; 4 pair(s) no test separates:\n"
+                                       "sufficient: no; 5 pair(s) no test separates:\n"
                                        "  LEFT-TOUCH / RIGHT-TOUCH\n"));
   EXPECT_THAT(result.output,
               HasSubstr("minimum test set (separates every separable pair): 2 test(s), proven "
@@ -61,7 +61,7 @@ TEST(TestsMinCliTest, JsonHasTheIssueKeys) {
   EXPECT_EQ(json["policy"]["expected_cost"], 1.5);
   EXPECT_EQ(json["policy"]["tree"]["test"], "HAND-ON-OBJECT");
   EXPECT_EQ(json["policy"]["tree"]["if_false"]["if_true"]["outcomes"],
-            nlohmann::json({"PALM-TOUCH"}));
+            nlohmann::json({"PALM-TOUCH", "OUTSIDE-GRASP"}));
 }
 
 TEST(TestsMinCliTest, CostsAndPriorsChangeTheAnswer) {
@@ -125,12 +125,13 @@ TEST(TestsMinCliTest, TheShippedOutcomeModelNeedsTheThesissInformationGatheringA
       std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/move_hand_to_grasp.kb";
   auto result = RunMend("tests-min '" + model + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(result.output, HasSubstr(": 6 outcomes, 9 tests\nsufficient: yes"));
+  EXPECT_THAT(result.output, HasSubstr(": 6 outcomes, 10 tests\nsufficient: yes"));
   EXPECT_THAT(result.output, HasSubstr("minimum test set (sufficient): 5 test(s), proven optimal\n"
                                        "  HAND-ON-OBJECT\n  PALM-ON-OBJECT\n  TOUCH-TEST\n"
-                                       "  LEFT-BUMP-TEST\n  RIGHT-BUMP-TEST\n"));
+                                       "  CENTRE-BUMP-TEST\n  LEFT-BUMP-TEST\n"));
   // the decision tree of least expected cost is 5.2.3's order: bumps only on the object
-  EXPECT_THAT(result.output, HasSubstr("HAND-ON-OBJECT?\n  true:  LEFT-BUMP-TEST?"));
+  EXPECT_THAT(result.output, HasSubstr("HAND-ON-OBJECT?\n  true:  CENTRE-BUMP-TEST?\n"
+                                       "    true:  DOUBLE-TOUCH\n    false: LEFT-BUMP-TEST?"));
 }
 
 TEST(TestsMinCliTest, AnOutcomeFileWithSeveralModelsNeedsModel) {
