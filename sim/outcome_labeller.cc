@@ -196,6 +196,14 @@ OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
   const bool under_both = (left || right) && rs.lo < look.right[kSliding].centre() &&
                           rs.hi > look.left[kSliding].centre();
   if (under_both) return Label("DOUBLE-TOUCH", look);
+  // one finger on a rock under the hand's centre and longer than the open hand along the
+  // sliding vector: the thesis's Fig 5.8, which looks like LEFT- or RIGHT-TOUCH but cannot be
+  // grasped in this orientation (5.2.5: "the object is too large and hence not graspable")
+  const double open = look.left[kSliding].lo - look.right[kSliding].hi;
+  if ((left || right) && rs.lo < 0 && rs.hi > 0 && rs.hi - rs.lo > open) {
+    return Label("uncatalogued", look,
+                 "one finger on a rock longer than the open hand (thesis Fig 5.8)");
+  }
   if (left) return Label("LEFT-TOUCH", look);
   if (right) return Label("RIGHT-TOUCH", look);
   return Label("OUTSIDE-GRASP", look);

@@ -19,9 +19,10 @@ inline constexpr double kKnockedOverDeg = 25;
 inline constexpr double kPushedAway = 0.025;
 // The rock must reach this far beyond the fingertips to be between the fingers; a pad resting
 // within kRestingGap of its top counts as on it (m). Both from outcome discovery: a pad on the
-// rock's top edge read as a touch, and a guarded stop leaves a resting pad without contact.
+// rock's top edge read as a touch, and a guarded stop leaves a resting pad without contact,
+// sprung back up to 7 mm above a long rock it jammed on.
 inline constexpr double kReachPast = 0.005;
-inline constexpr double kRestingGap = 0.002;
+inline constexpr double kRestingGap = 0.008;
 // Slack when fitting the rock between the pads' inner faces (contact penetration, m).
 inline constexpr double kFitSlack = 0.004;
 // A SLIDE-OUT moved the rock at least this far to the side it went out to (m); how far it
@@ -51,7 +52,8 @@ RockBefore CaptureRock(const World& world, const std::string& rock_body = "rock1
 // overlapping the pads along PISV, and along the approach reaching kReachPast beyond the
 // fingertips) -> PALM-TOUCH with a palm contact, else IN-GRASP; the palm on it otherwise ->
 // OUTSIDE-GRASP (the palm is wider than the pads: outcome discovery found it); then pads on it
-// (OnRock) -> DOUBLE-, LEFT-, RIGHT-TOUCH; none -> OUTSIDE-GRASP. Reads
+// (OnRock) -> DOUBLE-, LEFT-, RIGHT-TOUCH, except one finger on a rock under the hand's centre
+// longer than the open hand -> "uncatalogued" (thesis Fig 5.8); none -> OUTSIDE-GRASP. Reads
 // the current contacts (after a step or Forward); does not step. Throws ModelError if the model
 // lacks the rock, the pads or the palm.
 OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,

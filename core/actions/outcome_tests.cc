@@ -109,7 +109,7 @@ TestReading CentreBumpTest(const MoaInput& input, const ObjectDescriptor& object
                                      Millimetres(height) + " above the support level");
 }
 
-// TOUCH-TEST: lift the fingers off the ground, close until touch, read, reopen.
+// TOUCH-TEST: lift the fingers off the ground, close (and squeeze), read, reopen.
 TestReading TouchTest(InformationGatherer& gatherer, const WorldModel& world,
                       const ActionTuning& tuning) {
   // pads pressed on the ground stall on its friction (outcome discovery: a third of IN-GRASP
@@ -117,7 +117,9 @@ TestReading TouchTest(InformationGatherer& gatherer, const WorldModel& world,
   HandFrame lifted = world.hand().frame;
   lifted.position[2] += tuning.touch_test_lift;
   gatherer.Acquire(Primitive::MoveTo(lifted));
-  const PrimitiveReply closed = gatherer.Acquire(Primitive::CloseUntilTouch());
+  // closing until the first touch stops at the threshold's force, which a grazing contact can
+  // lose again (outcome discovery): close and squeeze, as GRASP does
+  const PrimitiveReply closed = gatherer.Acquire(Primitive::Grasp());
   const bool touch =
       TouchFelt(closed.arm, tuning) && closed.arm.finger_separation >= tuning.closed_separation;
   gatherer.Acquire(Primitive::Separate(world.hand().max_separation));
