@@ -107,24 +107,27 @@ const std::vector<Scenario>& Scenarios() {
       {"moa-left-touch", "5.2",
        "robot-eye position error: the head sits 6 cm off along +y, so "
        "the hand comes down to the right of the rock and the left finger lands on it",
-       "LOCATION error (COMPLEX): MOA; HAND-ON-OBJECT; LEFT-BUMP-TEST positive, RIGHT-BUMP-TEST "
-       "negative: LEFT-TOUCH; SEARCH-LEFT from the failure; success",
+       "LOCATION error (COMPLEX): MOA; HAND-ON-OBJECT; CENTRE-BUMP-TEST negative, LEFT-BUMP-TEST "
+       "positive: LEFT-TOUCH; SEARCH-LEFT from the failure; success",
        "mend", "LEFT-TOUCH"},
       {"moa-right-touch", "5.2",
        "robot-eye position error: the head sits 6 cm off along -y, so "
        "the right finger lands on the rock",
-       "MOA; HAND-ON-OBJECT; LEFT-BUMP-TEST negative: RIGHT-TOUCH; SEARCH-RIGHT; success", "mend",
-       "RIGHT-TOUCH"},
+       "MOA; HAND-ON-OBJECT; CENTRE-BUMP-TEST and LEFT-BUMP-TEST negative: RIGHT-TOUCH; "
+       "SEARCH-RIGHT; success",
+       "mend", "RIGHT-TOUCH"},
       {"moa-double-touch", "5.2",
-       "a 16 cm long rock and a servo error that turns the hand a "
-       "quarter turn on the descent: the fingers close along the rock's length",
-       "MOA; HAND-ON-OBJECT; both BUMP-TESTs positive: DOUBLE-TOUCH; grasp along the "
+       "a 16 cm long rock and a servo error that turns the hand a quarter turn from the approach "
+       "point on: FRA repositions for the SERVO-ERROR, the turn persists, and both fingers come "
+       "down on the rock's length",
+       "MOA; HAND-ON-OBJECT; CENTRE-BUMP-TEST positive: DOUBLE-TOUCH; grasp along the "
        "perpendicular direction; success",
        "mend", "DOUBLE-TOUCH"},
       {"moa-palm-touch", "5.2",
        "a 10 cm tall rock and a servo error that lowers the hand on the "
        "descent: the palm comes down on the rock's top",
-       "MOA; PALM-ON-OBJECT: PALM-TOUCH; nothing more, GRASP; success", "mend", "PALM-TOUCH"},
+       "MOA; PALM-ON-OBJECT, TOUCH-TEST positive: PALM-TOUCH; nothing more, GRASP; success", "mend",
+       "PALM-TOUCH"},
       {"moa-in-grasp", "5.2",
        "a servo error that lowers the hand on the descent: it overshoots "
        "onto the ground with the rock between the fingers",

@@ -81,11 +81,10 @@ TEST(MultipleOutcomeAnalysisTest, LeftTouchIsFoundByFeedbackThenTheBumpTests) {
   answers["LEFT-BUMP-TEST"] = true;
   ScriptedReader reader(answers);
   const OutcomeAnalysis analysis = Analyse("MHTG-OUTCOMES", &reader);
-  EXPECT_THAT(reader.asked,
-              ElementsAre("feedback HAND-ON-OBJECT", "feedback PALM-ON-OBJECT",
-                          "feedback HAND-ON-GROUND", "feedback LEFT-TOUCH-SENSOR",
-                          "feedback RIGHT-TOUCH-SENSOR", "acquire CENTRE-BUMP-TEST",
-                          "acquire LEFT-BUMP-TEST"));
+  EXPECT_THAT(reader.asked, ElementsAre("feedback HAND-ON-OBJECT", "feedback PALM-ON-OBJECT",
+                                        "feedback HAND-ON-GROUND", "feedback LEFT-TOUCH-SENSOR",
+                                        "feedback RIGHT-TOUCH-SENSOR", "acquire CENTRE-BUMP-TEST",
+                                        "acquire LEFT-BUMP-TEST"));
   ASSERT_EQ(analysis.tests_run.size(), 7u);
   EXPECT_THAT(analysis.tests_run[0].eliminated,
               ElementsAre("PALM-TOUCH", "IN-GRASP", "OUTSIDE-GRASP"));
