@@ -202,7 +202,7 @@ OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
   const double open = look.left[kSliding].lo - look.right[kSliding].hi;
   if ((left || right) && rs.lo < 0 && rs.hi > 0 && rs.hi - rs.lo > open) {
     return Label("uncatalogued", look,
-                 "one finger on a rock longer than the open hand (thesis Fig 5.8)");
+                 "one finger on a rock longer than the open hand; thesis Fig 5.8");
   }
   if (left) return Label("LEFT-TOUCH", look);
   if (right) return Label("RIGHT-TOUCH", look);
