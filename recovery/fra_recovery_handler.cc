@@ -71,7 +71,7 @@ core::RecoveryDecision FraRecoveryHandler::Recover(core::RecoveryContext& contex
   const PatchPlan patch = AnalyseFailureReasons(context, &episode);
   const std::string explanation =
       episode.chosen ? "explanation " + ToString(*episode.chosen) + ". " : "";
-  return budget_.Decide(context, patch, "FRA: " + explanation, std::move(episode));
+  return budget().Decide(context, patch, "FRA: " + explanation, std::move(episode));
 }
 
 }  // namespace mend::recovery

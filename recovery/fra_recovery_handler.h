@@ -44,16 +44,15 @@ class PatchBudget {
   int patches_ = 0;
 };
 
-class FraRecoveryHandler : public RecordingRecoveryHandler {
+// A recording handler with a recovery budget: the base of the policies that patch (fra, moa,
+// mend). Reset starts a new trial: episodes forgotten, the budget restored.
+class BudgetedRecoveryHandler : public RecordingRecoveryHandler {
  public:
-  explicit FraRecoveryHandler(FraOptions options = {})
-      : options_(options),
-        budget_(options.max_patches, [this](RecoveryEpisode e) { Record(std::move(e)); }) {}
+  explicit BudgetedRecoveryHandler(int max_patches)
+      : budget_(max_patches, [this](RecoveryEpisode e) { Record(std::move(e)); }) {}
+  BudgetedRecoveryHandler(const BudgetedRecoveryHandler&) = delete;  // the budget records here
+  BudgetedRecoveryHandler& operator=(const BudgetedRecoveryHandler&) = delete;
 
-  // Failure reason analysis and PLAN-PATCHER for `context.failed_node`; records an episode.
-  core::RecoveryDecision Recover(core::RecoveryContext& context) override;
-
-  // Starts a new trial: episodes forgotten, the budget restored.
   void Reset() override {
     RecordingRecoveryHandler::Reset();
     budget_.Reset();
@@ -61,11 +60,26 @@ class FraRecoveryHandler : public RecordingRecoveryHandler {
 
   // Patches made since the last Reset.
   int patches() const { return budget_.patches(); }
+
+ protected:
+  PatchBudget& budget() { return budget_; }
+
+ private:
+  PatchBudget budget_;
+};
+
+class FraRecoveryHandler : public BudgetedRecoveryHandler {
+ public:
+  explicit FraRecoveryHandler(FraOptions options = {})
+      : BudgetedRecoveryHandler(options.max_patches), options_(options) {}
+
+  // Failure reason analysis and PLAN-PATCHER for `context.failed_node`; records an episode.
+  core::RecoveryDecision Recover(core::RecoveryContext& context) override;
+
   const FraOptions& options() const { return options_; }
 
  private:
   FraOptions options_;
-  PatchBudget budget_;
 };
 
 }  // namespace mend::recovery

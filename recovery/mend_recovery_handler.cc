@@ -8,7 +8,7 @@ namespace mend::recovery {
 core::RecoveryDecision MendRecoveryHandler::Recover(core::RecoveryContext& context) {
   RecoveryEpisode episode = StartEpisode(context);
   const PatchPlan fra_patch = AnalyseFailureReasons(context, &episode);
-  if (!episode.chosen) return budget_.Decide(context, fra_patch, "FRA: ", std::move(episode));
+  if (!episode.chosen) return budget().Decide(context, fra_patch, "FRA: ", std::move(episode));
   const std::string explanation = "FRA: explanation " + ToString(*episode.chosen) + ". ";
   const core::DeciderClass decider = ClassOf(episode.tree, *episode.chosen, context.knowledge.kb);
   episode.decider = std::string(core::DeciderClassName(decider));
@@ -23,7 +23,7 @@ core::RecoveryDecision MendRecoveryHandler::Recover(core::RecoveryContext& conte
       episode.why += (episode.why.empty() ? "" : "; ") + std::string("no outcome model for ") +
                      (node ? node->call.action : std::string("the action"));
     }
-    return budget_.Decide(context, fra_patch, decided, std::move(episode));
+    return budget().Decide(context, fra_patch, decided, std::move(episode));
   }
   episode.outcome = RunOutcomeAnalysis(*model, context);
   const std::string summary = decided + MoaSummary(*episode.outcome);
@@ -31,17 +31,17 @@ core::RecoveryDecision MendRecoveryHandler::Recover(core::RecoveryContext& conte
     case OutcomeAnalysis::Result::kIdentified: {
       const PatchPlan patch = OutcomePatch(*episode.outcome, context.knowledge);
       episode.why = patch.why;
-      return budget_.Decide(context, patch, summary, std::move(episode));
+      return budget().Decide(context, patch, summary, std::move(episode));
     }
     case OutcomeAnalysis::Result::kAnomaly:
       episode.why = "MOA: " + episode.outcome->why + ": recovery planning aborted";
-      return budget_.Decide(context, PatchPlan{}, summary, std::move(episode));
+      return budget().Decide(context, PatchPlan{}, summary, std::move(episode));
     case OutcomeAnalysis::Result::kAmbiguous:
       break;
   }
   episode.why =
       "MOA: " + episode.outcome->why + "; the PLAN-PATCHER's patch instead (" + fra_patch.why + ")";
-  return budget_.Decide(context, fra_patch, summary, std::move(episode));
+  return budget().Decide(context, fra_patch, summary, std::move(episode));
 }
 
 }  // namespace mend::recovery

@@ -11,22 +11,15 @@
 
 namespace mend::recovery {
 
-class MendRecoveryHandler : public RecordingRecoveryHandler {
+class MendRecoveryHandler : public BudgetedRecoveryHandler {
  public:
-  MendRecoveryHandler(const OutcomeModels& models, FraOptions options = {})
-      : models_(models),
-        budget_(options.max_patches, [this](RecoveryEpisode e) { Record(std::move(e)); }) {}
+  explicit MendRecoveryHandler(const OutcomeModels& models, FraOptions options = {})
+      : BudgetedRecoveryHandler(options.max_patches), models_(models) {}
 
   core::RecoveryDecision Recover(core::RecoveryContext& context) override;
 
-  void Reset() override {
-    RecordingRecoveryHandler::Reset();
-    budget_.Reset();
-  }
-
  private:
   const OutcomeModels& models_;
-  PatchBudget budget_;
 };
 
 }  // namespace mend::recovery

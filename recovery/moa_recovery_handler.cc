@@ -78,12 +78,12 @@ core::RecoveryDecision MoaRecoveryHandler::Recover(core::RecoveryContext& contex
   const OutcomeModel* model = node == nullptr ? nullptr : models_.Find(node->call.action);
   if (model == nullptr) {
     episode.why = "no outcome model for " + (node ? node->call.action : std::string("the action"));
-    return budget_.Decide(context, PatchPlan{}, "MOA: ", std::move(episode));
+    return budget().Decide(context, PatchPlan{}, "MOA: ", std::move(episode));
   }
   episode.outcome = RunOutcomeAnalysis(*model, context);
   const PatchPlan patch = OutcomePatch(*episode.outcome, context.knowledge);
   episode.why = patch.why;
-  return budget_.Decide(context, patch, MoaSummary(*episode.outcome), std::move(episode));
+  return budget().Decide(context, patch, MoaSummary(*episode.outcome), std::move(episode));
 }
 
 }  // namespace mend::recovery

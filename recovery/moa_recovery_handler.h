@@ -25,22 +25,15 @@ PatchPlan OutcomePatch(const OutcomeAnalysis& analysis, const core::Knowledge& k
 // identified. " — the start of a decision's explanation.
 std::string MoaSummary(const OutcomeAnalysis& analysis);
 
-class MoaRecoveryHandler : public RecordingRecoveryHandler {
+class MoaRecoveryHandler : public BudgetedRecoveryHandler {
  public:
-  MoaRecoveryHandler(const OutcomeModels& models, FraOptions options = {})
-      : models_(models),
-        budget_(options.max_patches, [this](RecoveryEpisode e) { Record(std::move(e)); }) {}
+  explicit MoaRecoveryHandler(const OutcomeModels& models, FraOptions options = {})
+      : BudgetedRecoveryHandler(options.max_patches), models_(models) {}
 
   core::RecoveryDecision Recover(core::RecoveryContext& context) override;
 
-  void Reset() override {
-    RecordingRecoveryHandler::Reset();
-    budget_.Reset();
-  }
-
  private:
   const OutcomeModels& models_;
-  PatchBudget budget_;
 };
 
 }  // namespace mend::recovery

@@ -1,6 +1,6 @@
 // What a recovery policy did about one failure: the failure tree, the explanation chosen and
-// the others that survived, DECIDER's class, the multiple outcome analysis, the patch and the decision (for reports, JSON and pictures); and
-// the status a trial ends with.
+// the others that survived, DECIDER's class, the multiple outcome analysis, the patch and the
+// decision (for reports, JSON and pictures); and the status a trial ends with.
 #ifndef MEND_RECOVERY_RECOVERY_EPISODE_H_
 #define MEND_RECOVERY_RECOVERY_EPISODE_H_
 
@@ -31,7 +31,7 @@ struct RecoveryEpisode {
   FailureTree tree;
   std::optional<Explanation> chosen;
   std::vector<Explanation> alternatives;
-  std::string decider;                   // DECIDER's class of the chosen reason (policy mend)
+  std::string decider;                     // DECIDER's class of the chosen reason (policy mend)
   std::optional<OutcomeAnalysis> outcome;  // multiple outcome analysis, when it ran
   std::vector<std::string> patch;  // the spliced actions, in order: "MOVE-HAND-TO-GRASP(ROCK1)"
   Decision decision = Decision::kHumanAid;
