@@ -12,6 +12,7 @@
 #include "sim/model_loader.h"
 #include "sim/mujoco_arm.h"
 #include "sim/outcome_setup.h"
+#include "sim/rock_variation.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {
@@ -119,6 +120,24 @@ TEST(OutcomeLabellerTest, PalmOnTheRockBesideThePadsIsOutsideGrasp) {
   EXPECT_NE(label.description.find("the palm on the rock beside the pads; contacts with the "
                                    "rock: palm"),
             std::string::npos)
+      << label.description;
+}
+
+TEST(OutcomeLabellerTest, OneFingerOnARockLongerThanTheOpenHandIsTheThesissFigure58) {
+  World world(testing::MjcfPath("pickup.xml"));
+  // 14 cm along the sliding vector (y), longer than the 13 cm the hand opens to
+  RockVariation long_rock;
+  long_rock.size = core::Vec3{0.025, 0.07, 0.03};
+  ApplyRockVariation(&world, RequireBody(world.model(), "rock1", world.path()), long_rock);
+  // the LEFT-TOUCH set-up: the hand 6.1 cm to the right, the left finger on the rock, the
+  // hand's centre still over it, the right finger beside it
+  const OutcomeSetup setup = SetUpOutcome(&world, OutcomeCase::kLeftTouch);
+  const OutcomeLabel label = LabelMoveHandToGrasp(world, setup.rock_before);
+  EXPECT_EQ(label.outcome, "uncatalogued") << label.description;
+  EXPECT_EQ(label.description.rfind("one finger on a rock longer than the open hand; thesis "
+                                    "Fig 5.8; contacts with the rock: left pad",
+                                    0),
+            0u)
       << label.description;
 }
 
