@@ -17,6 +17,16 @@ struct CliResult {
 
 // Runs `mend ARGS` through the shell from directory `cwd`; with `search_data_dir`, without
 // MEND_DATA_DIR (which CTest sets), so the binary must find its files itself.
+// A GoogleTest parameter name for a scenario name: "moa-left-touch" -> "moa_left_touch".
+struct ScenarioParamName {
+  template <typename Info>
+  std::string operator()(const Info& info) const {
+    std::string name = info.param.scenario;
+    for (char& c : name) c = c == '-' ? '_' : c;
+    return name;
+  }
+};
+
 inline CliResult RunMend(const std::string& args, const std::string& cwd = "/tmp",
                          bool search_data_dir = false) {
   std::string command = "cd '" + cwd + "' && " + (search_data_dir ? "env -u MEND_DATA_DIR " : "") +

@@ -103,11 +103,7 @@ TEST_P(MoaScenarioCliTest, IdentifiesItsOwnOutcomeAndRecovers) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Chapter5, MoaScenarioCliTest, ::testing::ValuesIn(Expectations()),
-                         [](const auto& info) {
-                           std::string name = info.param.scenario;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         testing::ScenarioParamName());
 
 TEST(MoaScenarioCliMiscTest, TheTestsPrintWhatTheyEliminated) {
   auto result = RunMend("scenario moa-left-touch");

@@ -104,11 +104,7 @@ TEST_P(ScenarioCliTest, ExplanationPatchAndStatusAreTheThesisOnesForEverySeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Thesis46, ScenarioCliTest, ::testing::ValuesIn(Expectations()),
-                         [](const auto& info) {
-                           std::string name = info.param.scenario;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         testing::ScenarioParamName());
 
 TEST(ScenarioCliMiscTest, TheInformationScenarioBumpsWithBothTriggers) {
   auto result = RunMend("scenario information");
