@@ -11,6 +11,8 @@ add_library(mend_recovery
   moa_recovery_handler.cc
   multiple_outcome_analysis.cc
   policy.cc
+  replan_recovery_handler.cc
+  retry_recovery_handler.cc
   recovery_episode.cc
   outcome_model.cc
   outcome_model_parser.cc

@@ -4,6 +4,8 @@
 
 #include "recovery/mend_recovery_handler.h"
 #include "recovery/moa_recovery_handler.h"
+#include "recovery/replan_recovery_handler.h"
+#include "recovery/retry_recovery_handler.h"
 
 namespace mend::recovery {
 namespace {
@@ -22,7 +24,8 @@ class NoneRecoveryHandler : public RecordingRecoveryHandler {
 };
 
 constexpr std::pair<Policy, std::string_view> kPolicies[] = {
-    {Policy::kNone, "none"}, {Policy::kFra, "fra"}, {Policy::kMoa, "moa"}, {Policy::kMend, "mend"}};
+    {Policy::kNone, "none"}, {Policy::kRetry, "retry"}, {Policy::kReplan, "replan"},
+    {Policy::kFra, "fra"},   {Policy::kMoa, "moa"},     {Policy::kMend, "mend"}};
 
 const OutcomeModels& ModelsOf(const PolicyOptions& options) {
   static const OutcomeModels kNoModels;
@@ -56,6 +59,10 @@ std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(Policy policy,
   switch (policy) {
     case Policy::kNone:
       return std::make_unique<NoneRecoveryHandler>();
+    case Policy::kRetry:
+      return std::make_unique<RetryRecoveryHandler>(options.retry_limit, options.fra);
+    case Policy::kReplan:
+      return std::make_unique<ReplanRecoveryHandler>(options.fra);
     case Policy::kFra:
       return std::make_unique<FraRecoveryHandler>(options.fra);
     case Policy::kMoa:

@@ -1,6 +1,7 @@
-// Recovery policies, chosen with `--policy`: `none` aborts at the first failure; `fra` is
-// failure reason analysis with PLAN-PATCHER (chapter 4); `moa` multiple outcome analysis alone
-// (chapter 5); `mend` both, joined by DECIDER (5.5).
+// Recovery policies, chosen with `--policy`: `none` aborts at the first failure; `retry`
+// repeats the failed action and `replan` locates again and re-enters the plan (the baselines of
+// thesis 1.3, no failure analysis); `fra` is failure reason analysis with PLAN-PATCHER (chapter
+// 4); `moa` multiple outcome analysis alone (chapter 5); `mend` both, joined by DECIDER (5.5).
 #ifndef MEND_RECOVERY_POLICY_H_
 #define MEND_RECOVERY_POLICY_H_
 
@@ -17,13 +18,15 @@
 namespace mend::recovery {
 
 enum class Policy {
-  kNone,  // abort at the first failure, asking for human aid
-  kFra,   // failure reason analysis + PLAN-PATCHER
-  kMoa,   // multiple outcome analysis + the outcome's recovery
-  kMend,  // FRA, DECIDER, MOA for COMPLEX reasons, PLAN-PATCHER
+  kNone,    // abort at the first failure, asking for human aid
+  kRetry,   // repeat the failed action, at most retry_limit times each
+  kReplan,  // discard the failed action's beliefs, LOCATE again, re-enter the plan (PLANEX)
+  kFra,     // failure reason analysis + PLAN-PATCHER
+  kMoa,     // multiple outcome analysis + the outcome's recovery
+  kMend,    // FRA, DECIDER, MOA for COMPLEX reasons, PLAN-PATCHER
 };
 
-// "none", "fra", "moa", "mend".
+// "none", "retry", "replan", "fra", "moa", "mend".
 std::string_view PolicyName(Policy policy);
 
 // The policy spelled `name`, or nothing.
@@ -34,6 +37,8 @@ std::vector<std::string> PolicyNames();
 
 struct PolicyOptions {
   FraOptions fra;  // the recovery budget (every policy but none)
+  // kRetry: how many times the same failed action is repeated per trial.
+  int retry_limit = 2;
   // The outcome models for kMoa and kMend (not owned; must outlive the handler). None: no
   // action has a model, so MOA never applies.
   const OutcomeModels* outcome_models = nullptr;

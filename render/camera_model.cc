@@ -60,4 +60,19 @@ std::optional<std::array<double, 2>> Project(const PinholeCamera& camera, const 
                                camera.cy + camera.fy * c[1] / c[2]};
 }
 
+CameraPose LookAt(const core::Vec3& eye, const core::Vec3& target) {
+  using core::operator*;
+  using core::operator-;
+  const core::Vec3 forward = (1.0 / core::Norm(target - eye)) * (target - eye);
+  const core::Vec3 z = -1.0 * forward;
+  const core::Vec3 side = core::Cross(core::Vec3{0, 0, 1}, z);
+  const core::Vec3 x = (1.0 / core::Norm(side)) * side;
+  const core::Vec3 y = core::Cross(z, x);
+  CameraPose pose;
+  pose.position = eye;
+  // xmat is row-major with the camera's axes as its columns
+  pose.xmat = {x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]};
+  return pose;
+}
+
 }  // namespace mend::render

@@ -23,6 +23,10 @@ struct CameraPose {
   std::array<double, 9> xmat{1, 0, 0, 0, 1, 0, 0, 0, 1};
 };
 
+// A camera at `eye` looking at `target` with the world's z up in the image (MuJoCo's camera
+// axes: x right, y up, looking along -z). `eye` must not be straight above `target`.
+CameraPose LookAt(const core::Vec3& eye, const core::Vec3& target);
+
 // Intrinsics (pixels) and extrinsics of one camera at one image size. OpenCV's camera axes
 // (x right, y down, z forward) are MuJoCo's camera (x, -y, -z).
 struct PinholeCamera {

@@ -1,40 +1,34 @@
-# mend_sim: the MuJoCo boundary (model loading, servos, ARM action units, error sources,
-# ground truth for scoring).
+# mend_sim: the world. physics/ is the MuJoCo boundary (loading, stepping, servos, contacts);
+# units/ the ARM and EYE operative units; errors/ the error sources; truth/ ground truth for
+# scoring (task scores, the outcome labeller, LOCATE's evaluation); episodes/ a seeded trial and
+# the set-ups built on it (scenarios, outcome cases, the self-test). Knows no recovery policy.
 add_library(mend_sim
-  arm_kinematics.cc
-  camera_calibration_error.cc
-  contacts.cc
-  eye_evaluation.cc
-  error_sources.cc
-  ground_truth.cc
-  joint_trajectory.cc
-  model_loader.cc
-  mujoco_arm.cc
-  mujoco_errors.cc
-  mujoco_eye.cc
-  outcome_labeller.cc
-  outcome_truth.cc
-  outcome_setup.cc
-  robot_index.cc
-  rock_variation.cc
-  rock_placement.cc
-  scenarios.cc
-  scene_stations.cc
-  selftest.cc
-  servo.cc
-  task_score.cc
-  trial.cc
-  world.cc
+  physics/contacts.cc
+  physics/joint_trajectory.cc
+  physics/model_loader.cc
+  physics/mujoco_errors.cc
+  physics/robot_index.cc
+  physics/scene_stations.cc
+  physics/servo.cc
+  physics/world.cc
+  units/arm_kinematics.cc
+  units/mujoco_arm.cc
+  units/mujoco_eye.cc
+  errors/action_servo_injector.cc
+  errors/camera_calibration_error.cc
+  errors/error_sources.cc
+  errors/random_stream.cc
+  errors/rock_placement.cc
+  errors/rock_variation.cc
+  truth/eye_evaluation.cc
+  truth/ground_truth.cc
+  truth/outcome_labeller.cc
+  truth/outcome_truth.cc
+  truth/task_score.cc
+  episodes/outcome_setup.cc
+  episodes/scenarios.cc
+  episodes/selftest.cc
+  episodes/trial.cc
 )
 target_include_directories(mend_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mend_sim PUBLIC mend_core mend_render mujoco::mujoco PRIVATE Eigen3::Eigen)
-
-# outcome discovery (`mend discover`): runs MEND's multiple outcome analysis (recovery/) inside
-# trials and scores it against ground truth
-add_library(mend_discovery
-  outcome_discovery.cc
-  outcome_discovery_handler.cc
-  outcome_discovery_tables.cc
-)
-target_include_directories(mend_discovery PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mend_discovery PUBLIC mend_sim mend_recovery mujoco::mujoco)

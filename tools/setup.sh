@@ -35,6 +35,7 @@ packages=(
   libosmesa6-dev libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  graphviz chromium slurm-wlm munge
 )
 
 if [ "$install" = 1 ]; then

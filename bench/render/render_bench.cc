@@ -7,9 +7,9 @@
 #include "render/hand_locator.h"
 #include "render/object_locator.h"
 #include "render/stereo_capture.h"
-#include "sim/mujoco_arm.h"
-#include "sim/mujoco_eye.h"
-#include "sim/world.h"
+#include "sim/physics/world.h"
+#include "sim/units/mujoco_arm.h"
+#include "sim/units/mujoco_eye.h"
 
 namespace {
 

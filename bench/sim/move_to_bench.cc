@@ -2,7 +2,7 @@
 // over the rock so every iteration is a real move of about 10 cm.
 #include <benchmark/benchmark.h>
 
-#include "sim/mujoco_arm.h"
+#include "sim/units/mujoco_arm.h"
 
 namespace mend::sim {
 namespace {

@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
-#include "sim/world.h"
+#include "sim/physics/world.h"
 
 namespace mend::sim {
 namespace {

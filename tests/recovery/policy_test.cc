@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "recovery/replan_recovery_handler.h"
+#include "recovery/retry_recovery_handler.h"
 #include "tests/recovery/recovery_test_support.h"
 
 namespace mend::recovery {
@@ -13,14 +15,40 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 TEST(PolicyTest, NamesParseBack) {
-  EXPECT_THAT(PolicyNames(), ElementsAre("none", "fra", "moa", "mend"));
+  EXPECT_THAT(PolicyNames(), ElementsAre("none", "retry", "replan", "fra", "moa", "mend"));
   for (const std::string& name : PolicyNames()) {
     ASSERT_TRUE(ParsePolicy(name).has_value()) << name;
     EXPECT_EQ(PolicyName(*ParsePolicy(name)), name);
   }
   EXPECT_FALSE(ParsePolicy("FRA").has_value());
   EXPECT_FALSE(ParsePolicy("MOA").has_value());
-  EXPECT_FALSE(ParsePolicy("retry").has_value());
+  EXPECT_FALSE(ParsePolicy("RETRY").has_value());
+  EXPECT_FALSE(ParsePolicy("replanning").has_value());
+  EXPECT_EQ(ParsePolicy("retry"), Policy::kRetry);
+  EXPECT_EQ(ParsePolicy("replan"), Policy::kReplan);
+}
+
+TEST(PolicyTest, NamesFollowTheDeclarationOrder) {
+  const Policy all[] = {Policy::kNone, Policy::kRetry, Policy::kReplan,
+                        Policy::kFra,  Policy::kMoa,   Policy::kMend};
+  const std::vector<std::string> names = PolicyNames();
+  ASSERT_EQ(names.size(), std::size(all));
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(PolicyName(all[i]), names[i]);
+}
+
+TEST(PolicyTest, RetryAndReplanHandlersCarryTheirOptions) {
+  PolicyOptions options;
+  options.fra.max_patches = 5;
+  options.retry_limit = 4;
+  const std::unique_ptr<RecordingRecoveryHandler> retry =
+      MakeRecoveryHandler(Policy::kRetry, options);
+  const auto* retrying = dynamic_cast<const RetryRecoveryHandler*>(retry.get());
+  ASSERT_NE(retrying, nullptr);
+  EXPECT_EQ(retrying->retry_limit(), 4);
+  EXPECT_EQ(PolicyOptions{}.retry_limit, 2);
+  const std::unique_ptr<RecordingRecoveryHandler> replan =
+      MakeRecoveryHandler(Policy::kReplan, options);
+  EXPECT_NE(dynamic_cast<const ReplanRecoveryHandler*>(replan.get()), nullptr);
 }
 
 TEST(PolicyTest, FraHandlerCarriesTheBudget) {

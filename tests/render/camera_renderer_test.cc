@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "render/gl_context.h"
-#include "sim/world.h"
+#include "sim/physics/world.h"
 
 namespace mend::render {
 namespace {

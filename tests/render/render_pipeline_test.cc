@@ -11,7 +11,7 @@
 #include "render/camera_renderer.h"
 #include "render/gl_context.h"
 #include "render/stereo_capture.h"
-#include "sim/world.h"
+#include "sim/physics/world.h"
 
 namespace mend::render {
 namespace {

@@ -9,4 +9,3 @@ mend_add_test(sim_outcome_setup_test SOURCES outcome_setup_test.cc LIBS mend_sim
 mend_add_test(sim_outcome_labeller_test SOURCES outcome_labeller_test.cc LIBS mend_sim)
 mend_add_test(sim_trial_test SOURCES trial_test.cc LIBS mend_sim)
 mend_add_test(sim_rock_variation_test SOURCES rock_variation_test.cc LIBS mend_sim)
-mend_add_test(sim_outcome_discovery_test SOURCES outcome_discovery_test.cc LIBS mend_discovery)

@@ -1,5 +1,5 @@
 // Tests for sim/arm_kinematics.cc: IK reaches random reachable frames and rejects others.
-#include "sim/arm_kinematics.h"
+#include "sim/units/arm_kinematics.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 
 #include <random>
 
-#include "sim/world.h"
+#include "sim/physics/world.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

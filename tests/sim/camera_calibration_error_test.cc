@@ -1,13 +1,13 @@
 // Tests for sim/camera_calibration_error.cc: seeded draws, and a rigid displacement of the
 // whole head.
-#include "sim/camera_calibration_error.h"
+#include "sim/errors/camera_calibration_error.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <cmath>
 
-#include "sim/world.h"
+#include "sim/physics/world.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

@@ -1,11 +1,11 @@
 // Tests for sim/error_sources.cc: seeded draws, and how each error source shows in feedback.
-#include "sim/error_sources.h"
+#include "sim/errors/error_sources.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "sim/ground_truth.h"
-#include "sim/mujoco_arm.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/units/mujoco_arm.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

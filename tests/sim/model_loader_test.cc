@@ -1,6 +1,6 @@
 // Tests for sim/model_loader.cc and sim/robot_index.cc: the robot loads, every documented
 // name resolves, and bad input fails with the file, the line and the missing thing.
-#include "sim/model_loader.h"
+#include "sim/physics/model_loader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 
 #include <filesystem>
 
-#include "sim/robot_index.h"
-#include "sim/world.h"
+#include "sim/physics/robot_index.h"
+#include "sim/physics/world.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

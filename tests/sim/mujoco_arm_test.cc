@@ -1,11 +1,11 @@
 // Tests for sim/mujoco_arm.cc: MOVETO and SEPARATE in physics, and what their feedback says.
-#include "sim/mujoco_arm.h"
+#include "sim/units/mujoco_arm.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "sim/ground_truth.h"
+#include "sim/truth/ground_truth.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

@@ -1,15 +1,15 @@
 // Tests for sim/mujoco_eye.cc (with render/object_locator.cc and render/hand_locator.cc):
 // LOCATE from the rendered pair is within the accuracy target, a calibration error biases it
 // and LOCATE-RELATIVE-TO-HAND cancels that bias, and an object it cannot see is NOT-FOUND.
-#include "sim/mujoco_eye.h"
+#include "sim/units/mujoco_eye.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/ground_truth.h"
-#include "sim/rock_placement.h"
+#include "sim/errors/rock_placement.h"
+#include "sim/truth/ground_truth.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

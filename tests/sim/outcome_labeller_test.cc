@@ -1,6 +1,6 @@
 // Tests for sim/outcome_labeller.cc: every outcome case that sim/outcome_setup.cc sets up in
 // physics gets its catalogued name, and a knocked-over or pushed-away rock is uncatalogued.
-#include "sim/outcome_labeller.h"
+#include "sim/truth/outcome_labeller.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -8,11 +8,11 @@
 #include <cmath>
 #include <map>
 
-#include "sim/error_sources.h"
-#include "sim/model_loader.h"
-#include "sim/mujoco_arm.h"
-#include "sim/outcome_setup.h"
-#include "sim/rock_variation.h"
+#include "sim/episodes/outcome_setup.h"
+#include "sim/errors/error_sources.h"
+#include "sim/errors/rock_variation.h"
+#include "sim/physics/model_loader.h"
+#include "sim/units/mujoco_arm.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

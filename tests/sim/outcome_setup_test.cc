@@ -1,6 +1,6 @@
 // Tests for sim/outcome_setup.cc: every outcome case of MOVE-HAND-TO-GRASP and GRASP
 // SLIDE-OUT really happens in physics, as the contacts show.
-#include "sim/outcome_setup.h"
+#include "sim/episodes/outcome_setup.h"
 
 #include <gtest/gtest.h>
 

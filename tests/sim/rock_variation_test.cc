@@ -1,11 +1,11 @@
 // Tests for sim/rock_variation.cc: the rock properties that make tasks fail.
-#include "sim/rock_variation.h"
+#include "sim/errors/rock_variation.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "sim/ground_truth.h"
-#include "sim/mujoco_arm.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/units/mujoco_arm.h"
 #include "tests/sim/test_scenes.h"
 
 namespace mend::sim {

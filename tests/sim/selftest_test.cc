@@ -1,5 +1,5 @@
 // Tests for sim/selftest.cc: the scripted pick lifts the rock.
-#include "sim/selftest.h"
+#include "sim/episodes/selftest.h"
 
 #include <gtest/gtest.h>
 

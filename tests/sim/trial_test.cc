@@ -1,6 +1,6 @@
 // Tests for sim/trial.cc and sim/task_score.cc: MEND's executive runs plans in physics with
 // the MuJoCo ARM and EYE, and ground truth agrees with what MEND believes.
-#include "sim/trial.h"
+#include "sim/episodes/trial.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -103,9 +103,12 @@ TEST_F(TrialTest, SameSeedSameTrial) {
 }
 
 TEST(StreamSeedTest, StreamsDifferAndAreStable) {
-  EXPECT_NE(StreamSeed(1, 1), StreamSeed(1, 2));
-  EXPECT_NE(StreamSeed(1, 1), StreamSeed(2, 1));
-  EXPECT_EQ(StreamSeed(7, 3), StreamSeed(7, 3));
+  EXPECT_NE(StreamSeed(1, RandomStream::kArm), StreamSeed(1, RandomStream::kCamera));
+  EXPECT_NE(StreamSeed(1, RandomStream::kArm), StreamSeed(2, RandomStream::kArm));
+  EXPECT_EQ(StreamSeed(7, RandomStream::kCamera), StreamSeed(7, RandomStream::kCamera));
+  // the trial seeds of a campaign are the pair hash of (campaign seed, index): stable values
+  EXPECT_EQ(TrialSeed(7, 3), StreamSeed(7, static_cast<RandomStream>(3)));
+  EXPECT_NE(TrialSeed(7, 3), TrialSeed(7, 4));
 }
 
 }  // namespace

@@ -123,11 +123,11 @@ TEST(MoaScenarioCliMiscTest, PolicyFraOnAMoaScenarioRelocatesInstead) {
   EXPECT_THAT(result.output, HasSubstr("patch: APPROACH(ROCK1); LOCATE-RELATIVE-TO-HAND(ROCK1)"));
 }
 
-TEST(MoaScenarioCliMiscTest, UnknownPolicyListsAllFour) {
-  auto result = RunMend("scenario moa-in-grasp --policy replan");
+TEST(MoaScenarioCliMiscTest, UnknownPolicyListsAllSix) {
+  auto result = RunMend("scenario moa-in-grasp --policy replanning");
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_THAT(result.output,
-              HasSubstr("--policy replan: unknown policy; expected one of none, fra, moa, mend"));
+  EXPECT_THAT(result.output, HasSubstr("--policy replanning: unknown policy; expected one of "
+                                       "none, retry, replan, fra, moa, mend"));
 }
 
 }  // namespace

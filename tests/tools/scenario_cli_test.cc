@@ -147,7 +147,7 @@ TEST(ScenarioCliMiscTest, BadInputIsExitTwoWithAHint) {
   auto policy = RunMend("scenario information --policy magic");
   EXPECT_EQ(policy.exit_code, 2);
   EXPECT_THAT(policy.output,
-              HasSubstr("--policy magic: unknown policy; expected one of none, fra"));
+              HasSubstr("--policy magic: unknown policy; expected one of none, retry, replan"));
 }
 
 }  // namespace

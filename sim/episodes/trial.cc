@@ -1,0 +1,72 @@
+#include "sim/episodes/trial.h"
+
+#include <mujoco/mujoco.h>
+
+#include "sim/physics/scene_stations.h"
+#include "sim/truth/ground_truth.h"
+
+namespace mend::sim {
+TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge,
+                     core::RecoveryHandler& recovery,
+                     const std::vector<core::ExecutiveObserver*>& observers,
+                     const StepHook& step_hook, const WorldReady& world_ready) {
+  World world(config.scene);
+  ErrorSources arm_errors(config.arm_errors, StreamSeed(config.seed, RandomStream::kArm));
+  if (config.pot_offsets) arm_errors.set_pot_offsets(*config.pot_offsets);
+  for (const auto& [move, offset] : config.servo_injections) {
+    arm_errors.InjectServoErrorAtMove(move, offset);
+  }
+  CameraCalibrationError camera_error =
+      config.camera_error_fixed
+          ? *config.camera_error_fixed
+          : CameraCalibrationError(config.camera_error,
+                                   StreamSeed(config.seed, RandomStream::kCamera));
+
+  if (config.obstacle_position) {
+    const int obstacle = RequireBody(world.model(), "obstacle1", config.scene);
+    world.mutable_model()->body_pos[3 * obstacle] = (*config.obstacle_position)[0];
+    world.mutable_model()->body_pos[3 * obstacle + 1] = (*config.obstacle_position)[1];
+    world.ResetToHome();
+  }
+  ObjectStart start;
+  if (!config.args.empty()) {
+    start.body = BodyName(config.args[0]);
+    const int body = mj_name2id(world.model(), mjOBJ_BODY, start.body.c_str());
+    if (body >= 0) {
+      ApplyRockVariation(&world, body, config.rock);
+      if (config.rock_pose) PlaceRock(&world, body, *config.rock_pose);
+      start.position = TrueBodyPosition(world, body);
+    }
+  }
+  if (step_hook) world.set_step_hook([&] { step_hook(world); });
+  MujocoArm arm(&world, &arm_errors, config.arm);
+  MujocoEye eye(&world, &arm, &camera_error, config.eye);
+
+  // the robot knows where its head is: the midpoint of the stereo pair, nominal calibration
+  core::ActionTuning tuning = config.tuning;
+  const double* left = world.data()->cam_xpos + 3 * world.index().eye_left;
+  const double* right = world.data()->cam_xpos + 3 * world.index().eye_right;
+  for (int i = 0; i < 3; ++i) tuning.eye_position[i] = 0.5 * (left[i] + right[i]);
+  const core::ActionLibrary actions = core::ActionLibrary::Jpl(tuning);
+  core::Executive executive(knowledge, actions, arm, eye, recovery, config.executive);
+  ActionServoInjector injector(&arm_errors, config.action_servo_injections);
+  executive.AddObserver(&injector);
+  for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
+  if (world_ready) world_ready(&world);
+  core::PlanRequest request{
+      config.plan, config.args, SceneStations(world.model()), {}, config.prior};
+
+  TrialResult result;
+  const double started = world.data()->time;
+  result.run = executive.Run(request);
+  // let the scene come to rest before judging it (a released rock falls, a held one hangs)
+  world.StepFor(0.5);
+  result.trace = executive.trace();
+  result.score = ScoreTask(world, config.plan, config.args, start);
+  result.simulated_seconds = world.data()->time - started;
+  result.fault = world.fault();
+  result.fired_injections = injector.fired();
+  return result;
+}
+
+}  // namespace mend::sim

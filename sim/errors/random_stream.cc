@@ -1,0 +1,23 @@
+#include "sim/errors/random_stream.h"
+
+namespace mend::sim {
+namespace {
+
+uint64_t Mix(uint64_t seed, uint64_t stream) {
+  uint64_t z = seed * 0x9E3779B97F4A7C15ull + stream * 0xBF58476D1CE4E5B9ull + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+uint64_t StreamSeed(uint64_t trial_seed, RandomStream stream) {
+  return Mix(trial_seed, static_cast<uint64_t>(stream));
+}
+
+uint64_t TrialSeed(uint64_t campaign_seed, uint64_t index) {
+  return Mix(campaign_seed, index);
+}
+
+}  // namespace mend::sim

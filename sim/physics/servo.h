@@ -1,0 +1,34 @@
+// The servo loops: position actuators driven toward set points with gravity compensation.
+#ifndef MEND_SIM_PHYSICS_SERVO_H_
+#define MEND_SIM_PHYSICS_SERVO_H_
+
+#include <array>
+
+#include "sim/physics/robot_index.h"
+
+struct mjModel_;
+typedef struct mjModel_ mjModel;
+struct mjData_;
+typedef struct mjData_ mjData;
+
+namespace mend::sim {
+
+// Set points (position and velocity) of the ten servos, in RobotIndex order.
+struct ServoSetPoints {
+  std::array<double, kServoCount> position{};
+  std::array<double, kServoCount> velocity{};
+};
+
+// Writes the actuator controls for `set_points`. MuJoCo 2.2.2 has no gravcomp: the control is
+// `q_des + (qfrc_bias + damping * qd_des) / kp`, so a servo holds its pose without sag and
+// tracks a moving set point without lag (platform.md).
+void ApplyServo(const mjModel* model, const RobotIndex& index, const ServoSetPoints& set_points,
+                mjData* data);
+
+// True when actuator `servo` (RobotIndex order) is at its force limit, within `fraction`.
+bool AtForceLimit(const mjModel* model, const RobotIndex& index, const mjData* data, int servo,
+                  double fraction);
+
+}  // namespace mend::sim
+
+#endif  // MEND_SIM_PHYSICS_SERVO_H_

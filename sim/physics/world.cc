@@ -1,0 +1,70 @@
+#include "sim/physics/world.h"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "sim/physics/mujoco_errors.h"
+
+namespace mend::sim {
+
+World::World(const std::string& scene_path) : path_(scene_path), model_(LoadModel(scene_path)) {
+  index_ = ResolveRobotIndex(model_.get(), path_);
+  data_ = mj_makeData(model_.get());
+  ResetToHome();
+}
+
+World::~World() {
+  mj_deleteData(data_);
+}
+
+void World::ResetToHome(double settle_s) {
+  mj_resetData(model_.get(), data_);
+  fault_.clear();
+  set_points_ = ServoSetPoints{};
+  for (int i = 0; i < kServoCount; ++i) {
+    double q = i < kServoCount - 2 ? index_.home_pose[i] : 0.0;
+    data_->qpos[index_.qpos[i]] = q;
+    set_points_.position[i] = q;
+  }
+  mj_forward(model_.get(), data_);
+  StepFor(settle_s);
+}
+
+bool World::Step() {
+  if (!fault_.empty()) return false;
+  const int bad_before = data_->warning[mjWARN_BADQACC].number +
+                         data_->warning[mjWARN_BADQPOS].number +
+                         data_->warning[mjWARN_BADQVEL].number;
+  try {
+    ApplyServo(model_.get(), index_, set_points_, data_);
+    mj_step(model_.get(), data_);
+  } catch (const MujocoError& e) {
+    fault_ = e.what();
+    return false;
+  }
+  const int bad_after = data_->warning[mjWARN_BADQACC].number +
+                        data_->warning[mjWARN_BADQPOS].number +
+                        data_->warning[mjWARN_BADQVEL].number;
+  if (bad_after != bad_before) {
+    fault_ = "simulation became unstable at t=" + std::to_string(data_->time) +
+             " s (MuJoCo reset the state after a bad position, velocity or acceleration)";
+    return false;
+  }
+  if (step_hook_) step_hook_();
+  return true;
+}
+
+void World::Forward() {
+  mj_forward(model_.get(), data_);
+}
+
+bool World::StepFor(double seconds) {
+  const int steps = static_cast<int>(std::lround(seconds / model_->opt.timestep));
+  for (int i = 0; i < steps; ++i) {
+    if (!Step()) return false;
+  }
+  return true;
+}
+
+}  // namespace mend::sim

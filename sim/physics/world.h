@@ -1,0 +1,71 @@
+// One loaded scene: the model, its simulation state and the servos that drive it.
+#ifndef MEND_SIM_PHYSICS_WORLD_H_
+#define MEND_SIM_PHYSICS_WORLD_H_
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "sim/physics/model_loader.h"
+#include "sim/physics/robot_index.h"
+#include "sim/physics/servo.h"
+
+struct mjData_;
+typedef struct mjData_ mjData;
+
+namespace mend::sim {
+
+// Owns mjModel and mjData. The model is read-only after loading; everything that changes
+// lives in mjData and the servo set points. Not thread-safe: one World per worker.
+class World {
+ public:
+  // Loads `scene_path` and resolves the documented names. Throws ModelError.
+  explicit World(const std::string& scene_path);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return model_.get(); }
+  // For set-ups that change the world itself (a camera's true pose, a rock's friction);
+  // never for MEND's belief.
+  mjModel* mutable_model() { return model_.get(); }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+  const RobotIndex& index() const { return index_; }
+  const std::string& path() const { return path_; }
+  ServoSetPoints& set_points() { return set_points_; }
+
+  // Puts the robot in its home pose (custom numeric home_pose), everything else in the
+  // model's initial state, and lets the scene settle for `settle_s` seconds.
+  void ResetToHome(double settle_s = 0.3);
+
+  // One physics step with the servos applied. False once the simulation has become invalid
+  // (MuJoCo reset it after a bad acceleration, or a MuJoCo error): see fault().
+  bool Step();
+
+  // Recomputes the derived quantities (positions, contacts, sensors) for the current state
+  // without advancing time, so sensor readings match qpos exactly.
+  void Forward();
+
+  // Steps for `seconds` with the current set points; false on a fault.
+  bool StepFor(double seconds);
+
+  // Calls `hook` after every step from now on (an empty function removes it).
+  void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
+
+  // Empty while the simulation is valid; otherwise what went wrong.
+  const std::string& fault() const { return fault_; }
+
+ private:
+  std::string path_;
+  ModelPtr model_;
+  mjData* data_ = nullptr;
+  RobotIndex index_;
+  ServoSetPoints set_points_;
+  std::string fault_;
+  std::function<void()> step_hook_;
+};
+
+}  // namespace mend::sim
+
+#endif  // MEND_SIM_PHYSICS_WORLD_H_

@@ -1,0 +1,135 @@
+#include "sim/truth/eye_evaluation.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "render/camera_model.h"
+#include "sim/errors/camera_calibration_error.h"
+#include "sim/errors/random_stream.h"
+#include "sim/errors/rock_placement.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/units/mujoco_arm.h"
+#include "sim/units/mujoco_eye.h"
+
+namespace mend::sim {
+namespace {
+
+using core::operator+;
+using core::operator-;
+using core::operator*;
+
+// The true extent of box geom `geom` along unit `direction` (m).
+double TrueExtent(const World& world, int geom, const core::Vec3& direction) {
+  const double* size = world.model()->geom_size + 3 * geom;
+  const double* r = world.data()->geom_xmat + 9 * geom;
+  double extent = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double along = direction[0] * r[k] + direction[1] * r[3 + k] + direction[2] * r[6 + k];
+    extent += 2 * size[k] * std::abs(along);
+  }
+  return extent;
+}
+
+// APPROACH then LOCATE-RELATIVE-TO-HAND: the hand `height` above the located top and
+// `beyond` further from the head (so that, seen from the head, it does not hide the object).
+bool ApproachAndLocate(const World& world, MujocoArm* arm, MujocoEye* eye,
+                       const std::string& object, const core::LocateResult& located, double height,
+                       core::Vec3* estimate, std::string* detail) {
+  constexpr double kBeyond = 0.08;
+  const double* left = world.data()->cam_xpos + 3 * world.index().eye_left;
+  const double* right = world.data()->cam_xpos + 3 * world.index().eye_right;
+  core::Vec3 away{located.location[0] - 0.5 * (left[0] + right[0]),
+                  located.location[1] - 0.5 * (left[1] + right[1]), 0};
+  away = (kBeyond / core::Norm(away)) * away;
+  core::HandFrame above;
+  above.position = located.location + away + core::Vec3{0, 0, located.height / 2 + height};
+  above.approach = {0, 0, -1};
+  above.sliding = located.grasp_direction;
+  const core::ArmFeedback moved = arm->MoveTo(above);
+  if (moved.completion != core::Completion::kCompleted) {
+    *detail =
+        "APPROACH: " + std::string(core::CompletionName(moved.completion)) + " " + moved.detail;
+    return false;
+  }
+  const core::LocateResult relative = eye->LocateRelativeToHand(object);
+  if (relative.completion != core::Completion::kCompleted) {
+    *detail = "LOCATE-RELATIVE-TO-HAND: " + relative.detail;
+    return false;
+  }
+  *estimate = relative.location;
+  *detail = relative.detail;
+  return true;
+}
+
+}  // namespace
+
+ErrorStats Summarise(const std::vector<double>& values) {
+  ErrorStats stats;
+  stats.count = static_cast<int>(values.size());
+  if (values.empty()) return stats;
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  double sum = 0;
+  for (double v : sorted) sum += v;
+  stats.mean_mm = 1000 * sum / sorted.size();
+  const size_t rank = static_cast<size_t>(std::ceil(0.95 * sorted.size()));
+  stats.p95_mm = 1000 * sorted[std::max<size_t>(rank, 1) - 1];
+  stats.max_mm = 1000 * sorted.back();
+  return stats;
+}
+
+EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config) {
+  const int body = RequireBody(world->model(), config.rock, world->path());
+  const int geom = world->model()->body_geomadr[body];
+  std::string object = config.rock;
+  std::transform(object.begin(), object.end(), object.begin(), ::toupper);
+  EyeEvalSummary summary;
+  std::vector<double> locate, lrth, width, height;
+  for (int i = 0; i < config.placements; ++i) {
+    const uint64_t trial_seed = TrialSeed(config.seed, static_cast<uint64_t>(i));
+    world->ResetToHome(0.1);
+    RockPose pose =
+        SampleVisibleRockPose(*world, body, StreamSeed(trial_seed, RandomStream::kEyePlacement));
+    PlaceRock(world, body, pose);
+    const CameraCalibrationError calibration(ScaledCalibrationError(config.calibration_sigma),
+                                             StreamSeed(trial_seed, RandomStream::kCamera));
+    ErrorSources no_arm_errors;
+    MujocoArm arm(world, &no_arm_errors);
+    MujocoEye eye(world, &arm, &calibration);
+
+    PlacementScore score;
+    score.truth = TrueBodyPosition(*world, body);
+    score.yaw = pose.yaw;
+    const core::LocateResult located = eye.Locate(object);
+    score.located = located.completion == core::Completion::kCompleted;
+    if (score.located) {
+      score.locate_error = core::Norm(located.location - score.truth);
+      score.width_error = located.width - TrueExtent(*world, geom, located.grasp_direction);
+      score.height_error = located.height - TrueExtent(*world, geom, {0, 0, 1});
+      locate.push_back(score.locate_error);
+      width.push_back(std::abs(score.width_error));
+      height.push_back(std::abs(score.height_error));
+      core::Vec3 relative{};
+      score.lrth = ApproachAndLocate(*world, &arm, &eye, object, located, config.approach_height,
+                                     &relative, &score.detail);
+      if (score.lrth) {
+        // the hand may have nudged the rock: score against where it is now
+        score.lrth_error = core::Norm(relative - TrueBodyPosition(*world, body));
+        lrth.push_back(score.lrth_error);
+      }
+    } else {
+      score.detail = "LOCATE: " + located.detail;
+    }
+    summary.placements.push_back(score);
+  }
+  summary.locate = Summarise(locate);
+  summary.lrth = Summarise(lrth);
+  summary.width = Summarise(width);
+  summary.height = Summarise(height);
+  return summary;
+}
+
+}  // namespace mend::sim

@@ -1,0 +1,56 @@
+// The EYE's measurement program: LOCATE and LOCATE-RELATIVE-TO-HAND on random rock
+// placements, scored against ground truth (`mend eye-eval`).
+#ifndef MEND_SIM_TRUTH_EYE_EVALUATION_H_
+#define MEND_SIM_TRUTH_EYE_EVALUATION_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/operative/vec3.h"
+#include "sim/physics/world.h"
+
+namespace mend::sim {
+
+struct EyeEvalConfig {
+  int placements = 50;
+  uint64_t seed = 1;
+  double calibration_sigma = 0;   // m; see ScaledCalibrationError
+  double approach_height = 0.15;  // m of the grasp point above the located top (APPROACH)
+  std::string rock = "rock1";     // body name
+};
+
+// One placement: the truth, and each estimate's errors (m).
+struct PlacementScore {
+  core::Vec3 truth{};
+  double yaw = 0;
+  bool located = false;  // LOCATE answered COMPLETED
+  bool lrth = false;     // APPROACH reached and LOCATE-RELATIVE-TO-HAND answered COMPLETED
+  double locate_error = 0, lrth_error = 0;
+  double width_error = 0, height_error = 0;  // LOCATE's, signed
+  std::string detail;
+};
+
+// Statistics over the placements that answered (mm).
+struct ErrorStats {
+  int count = 0;
+  double mean_mm = 0, p95_mm = 0, max_mm = 0;
+};
+
+struct EyeEvalSummary {
+  std::vector<PlacementScore> placements;
+  ErrorStats locate, lrth, width, height;  // width and height: absolute errors
+};
+
+// Runs the program in `world` (a scene holding `config.rock`): for each placement, a fresh
+// home pose, the rock at a random reachable pose in view of both cameras, a camera
+// calibration error drawn from the seed, LOCATE, APPROACH (the hand above the located rock)
+// and LOCATE-RELATIVE-TO-HAND. The same config gives the same numbers.
+EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config);
+
+// Mean, 95th percentile (nearest rank) and maximum of `values` (m), in mm.
+ErrorStats Summarise(const std::vector<double>& values);
+
+}  // namespace mend::sim
+
+#endif  // MEND_SIM_TRUTH_EYE_EVALUATION_H_

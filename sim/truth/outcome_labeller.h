@@ -1,0 +1,71 @@
+// The ground-truth outcome of an action, from contacts and geometry in hand coordinates:
+// which of the thesis's catalogued outcomes of MOVE-HAND-TO-GRASP (Fig 5.2) and of GRASP after
+// a SLIDE-OUT (Fig 5.9) really occurred. For scoring only: MEND never sees it (uses truth).
+#ifndef MEND_SIM_TRUTH_OUTCOME_LABELLER_H_
+#define MEND_SIM_TRUTH_OUTCOME_LABELLER_H_
+
+#include <array>
+#include <string>
+
+#include "core/operative/vec3.h"
+#include "sim/physics/world.h"
+
+namespace mend::sim {
+
+// A rock tilted more than this from its pose before the action was knocked over (deg).
+inline constexpr double kKnockedOverDeg = 25;
+// A rock whose centre moved more than this horizontally during MOVE-HAND-TO-GRASP was pushed
+// away (m). The set-ups of sim/outcome_setup.h move it at most 2 mm (PALM-TOUCH).
+inline constexpr double kPushedAway = 0.025;
+// The rock must reach this far beyond the fingertips to be between the fingers; a pad resting
+// within kRestingGap of its top counts as on it (m). Both from outcome discovery: a pad on the
+// rock's top edge read as a touch, and a guarded stop leaves a resting pad without contact,
+// sprung back up to 7 mm above a long rock it jammed on.
+inline constexpr double kReachPast = 0.005;
+inline constexpr double kRestingGap = 0.008;
+// Slack when fitting the rock between the pads' inner faces (contact penetration, m).
+inline constexpr double kFitSlack = 0.004;
+// A SLIDE-OUT moved the rock at least this far to the side it went out to (m); how far it
+// goes on depends on the friction (the slippery set-up's rock slides on some 12 cm).
+inline constexpr double kSlideOutMinMove = 0.005;
+
+// What really happened.
+struct OutcomeLabel {
+  std::string outcome;      // "LEFT-TOUCH", ..., "SLIDE-OUT-NEGATIVE", or "uncatalogued"
+  std::string description;  // the evidence: contacts, the rock in hand coordinates (mm), and
+                            // for "uncatalogued" what happened instead
+};
+
+// The rock's pose captured before an action, to tell pushed and knocked-over rocks.
+struct RockBefore {
+  core::Vec3 position{0, 0, 0};            // centre, robot coordinates (m)
+  std::array<double, 4> quat{1, 0, 0, 0};  // orientation (w, x, y, z)
+  double tilt = 0;                         // its z axis from the vertical (deg)
+};
+
+// The current pose of free body `rock_body`. Throws ModelError if the model lacks it.
+RockBefore CaptureRock(const World& world, const std::string& rock_body = "rock1");
+
+// At the end of MOVE-HAND-TO-GRASP: which Fig 5.2 outcome occurred, `before` captured before
+// the move. In order: knocked over, pushed away or touched by another arm part ->
+// "uncatalogued"; the rock between the fingers (within the pads' inner faces along sliding,
+// overlapping the pads along PISV, and along the approach reaching kReachPast beyond the
+// fingertips) -> PALM-TOUCH with a palm contact, else IN-GRASP; the palm on it otherwise ->
+// OUTSIDE-GRASP (the palm is wider than the pads: outcome discovery found it); then pads on it
+// (OnRock) -> DOUBLE-, LEFT-, RIGHT-TOUCH, except one finger on a rock under the hand's centre
+// longer than the open hand -> "uncatalogued" (thesis Fig 5.8); none -> OUTSIDE-GRASP. Reads
+// the current contacts (after a step or Forward); does not step. Throws ModelError if the model
+// lacks the rock, the pads or the palm.
+OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
+                                  const std::string& rock_body = "rock1");
+
+// At the end of a GRASP whose fingers closed on nothing: SLIDE-OUT-POSITIVE or -NEGATIVE
+// (the rock, at the pads as the GRASP began, moved out to the +-PISV side, PISV = approach x
+// sliding, and lies beside the pads, not between them) or "uncatalogued". `before_grasp`
+// captured before the GRASP. Same reading and errors as LabelMoveHandToGrasp.
+OutcomeLabel LabelGraspSlideOut(const World& world, const RockBefore& before_grasp,
+                                const std::string& rock_body = "rock1");
+
+}  // namespace mend::sim
+
+#endif  // MEND_SIM_TRUTH_OUTCOME_LABELLER_H_

@@ -1,0 +1,145 @@
+#include "sim/units/mujoco_eye.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+#include "render/gl_context.h"
+#include "render/hand_locator.h"
+
+namespace mend::sim {
+namespace {
+
+using core::operator+;
+using core::operator-;
+
+core::LocateResult NotFound(const std::string& detail) {
+  core::LocateResult result;
+  result.completion = core::Completion::kNotFound;
+  result.detail = detail;
+  return result;
+}
+
+std::string Lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+}  // namespace
+
+MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError* calibration,
+                     const EyeConfig& config)
+    : world_(world), arm_(arm), calibration_(calibration), config_(config) {
+  rig_.left = world->index().eye_left;
+  rig_.right = world->index().eye_right;
+  rig_.width = config.width;
+  rig_.height = config.height;
+  render::EnsureThreadGlContext();
+  renderer_ = std::make_unique<render::CameraRenderer>(world->model(), config.render);
+  belief_ = mj_makeData(world->model());
+}
+
+MujocoEye::~MujocoEye() {
+  mj_deleteData(belief_);
+}
+
+void MujocoEye::UpdateBelief() {
+  const mjModel* m = world_->model();
+  const RobotIndex& index = world_->index();
+  core::ArmFeedback sensed = arm_->Sense();
+  mj_resetData(m, belief_);
+  for (int i = 0; i < kArm; ++i) belief_->qpos[index.qpos[i]] = sensed.joint_angles[i];
+  for (int finger : {kFingerLeft, kFingerRight}) {
+    belief_->qpos[index.qpos[finger]] = sensed.finger_separation / 2;
+  }
+  for (int head : {kHeadPan, kHeadTilt}) {
+    belief_->qpos[index.qpos[head]] = world_->set_points().position[head];
+  }
+  // the robot knows its own body, not where the objects are: hide every free body
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_FREE) belief_->qpos[m->jnt_qposadr[j] + 2] = -50.0;
+  }
+  mj_kinematics(m, belief_);
+  mj_comPos(m, belief_);
+  mj_camlight(m, belief_);
+}
+
+render::StereoPair MujocoEye::Capture() {
+  UpdateBelief();
+  mjData* d = world_->data();
+  mj_kinematics(world_->model(), d);
+  mj_camlight(world_->model(), d);
+  if (calibration_ == nullptr || calibration_->none()) {
+    return render::CaptureStereo(renderer_.get(), d, belief_, rig_);
+  }
+  const std::array<render::CameraPose, 2> truth = calibration_->TruePoses(d, rig_.left, rig_.right);
+  return render::CaptureStereo(renderer_.get(), d, belief_, rig_, &truth);
+}
+
+render::StereoPair MujocoEye::CaptureBelief() {
+  UpdateBelief();
+  return render::CaptureStereo(renderer_.get(), belief_, belief_, rig_);
+}
+
+bool MujocoEye::ObjectColour(const std::string& object, render::ColourClass* colour,
+                             std::string* why) {
+  const mjModel* m = world_->model();
+  const std::string geom = Lower(object) + "_geom";
+  const int id = mj_name2id(m, mjOBJ_GEOM, geom.c_str());
+  if (id < 0) {
+    *why = object + " is not an object the EYE knows (no geom '" + geom + "' in the scene)";
+    return false;
+  }
+  const float* rgba = m->geom_rgba + 4 * id;
+  *colour = render::SaturatedColourClass({rgba[0], rgba[1], rgba[2]});
+  return true;
+}
+
+render::ObjectEstimate MujocoEye::LocateDetailed(const std::string& object) {
+  render::ColourClass colour;
+  std::string why;
+  if (!ObjectColour(object, &colour, &why)) {
+    render::ObjectEstimate estimate;
+    estimate.result = NotFound(why);
+    return estimate;
+  }
+  return render::LocateObject(Capture(), colour, object, config_.locator);
+}
+
+core::LocateResult MujocoEye::Locate(const std::string& object) {
+  return LocateDetailed(object).result;
+}
+
+core::LocateResult MujocoEye::LocateRelativeToHand(const std::string& object) {
+  render::ColourClass colour;
+  std::string why;
+  if (!ObjectColour(object, &colour, &why)) return NotFound(why);
+  const render::StereoPair seen = Capture();
+  const render::StereoPair expected = CaptureBelief();
+  const core::Vec3 hand = arm_->Sense().hand.position;  // potentiometers
+  const render::HandOffset at_hand = render::MeasureHandOffset(seen, expected, hand, config_.hand);
+  if (!at_hand.seen) return NotFound(at_hand.why + " (bring it near " + object + " first)");
+  render::ObjectEstimate estimate = render::LocateObject(seen, colour, object, config_.locator);
+  if (estimate.result.completion != core::Completion::kCompleted) return estimate.result;
+
+  // the eye's error at the hand: where it sees the hand minus where it is believed to be
+  const core::Vec3 eye_error = at_hand.offset;
+  const core::Vec3 hand_as_seen = hand + eye_error;
+  const core::Vec3 relative = estimate.result.location - hand_as_seen;
+  core::LocateResult result = estimate.result;
+  result.location = hand + relative;
+  result.support_level -= eye_error[2];
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "; relative to the hand (%.3f, %.3f, %.3f); eye error at the hand (%.1f, %.1f, "
+                "%.1f) mm",
+                relative[0], relative[1], relative[2], eye_error[0] * 1000, eye_error[1] * 1000,
+                eye_error[2] * 1000);
+  result.detail += text;
+  return result;
+}
+
+}  // namespace mend::sim

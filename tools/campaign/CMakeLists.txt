@@ -1,0 +1,35 @@
+# mend_experiment: joins the world (sim/), MEND (core/) and the recovery policies (recovery/).
+add_library(mend_experiment
+  atomic_file.cc
+  campaign_config.cc
+  campaign_files.cc
+  campaign_finish.cc
+  campaign_runner.cc
+  campaign_summary.cc
+  campaign_trial.cc
+  canonical_toml.cc
+  config_reader.cc
+  config_schema.cc
+  data_dir.cc
+  discovery_report.cc
+  distribution.cc
+  indexed_runner.cc
+  outcome_discovery.cc
+  outcome_discovery_handler.cc
+  outcome_discovery_tables.cc
+  outcome_pictures.cc
+  policy_run.cc
+  recovery_json.cc
+  report.cc
+  servo_reader.cc
+  statistics.cc
+  svg_chart.cc
+  trace_json.cc
+  trial_record.cc
+  true_causes.cc
+  world_sampler.cc
+)
+target_include_directories(mend_experiment PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mend_experiment PUBLIC mend_sim mend_recovery mend_core
+                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_compile_definitions(mend_experiment PRIVATE MEND_SOURCE_DATA_DIR="${MEND_SOURCE_DATA_DIR}")

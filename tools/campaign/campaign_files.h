@@ -1,0 +1,64 @@
+// A campaign's directory: config.toml (the effective config), results.jsonl (one record per
+// (trial, policy), in that order), timing.jsonl (the wall time of each record, kept apart so
+// that results.jsonl is byte-identical whatever the machine and --jobs), shard.txt (for a
+// shard), summary.json, trees/, snapshots/ and report.html. Records are appended in order and
+// flushed to disk one by one, so a killed campaign loses at most the line it was writing.
+#ifndef MEND_TOOLS_CAMPAIGN_CAMPAIGN_FILES_H_
+#define MEND_TOOLS_CAMPAIGN_CAMPAIGN_FILES_H_
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace mend::campaign {
+
+// One work item: trial `trial` under policy `policy`.
+struct WorkItem {
+  int trial = 0;
+  std::string policy;
+};
+
+// The items of shard `index`/`count` (trials t with t % count == index), trial by trial, each
+// under every policy in order.
+std::vector<WorkItem> ShardItems(int trials, const std::vector<std::string>& policies, int index,
+                                 int count);
+
+// Reads a JSONL file: every complete line (ending in a newline) as JSON. A last line without
+// its newline is torn (a kill while writing) and is dropped when `drop_torn`; otherwise, and
+// for any line that is not JSON, throws UsageError naming the file and the line.
+std::vector<nlohmann::json> ReadJsonLines(const std::string& path, bool drop_torn);
+
+// Prepares `dir` for a run of `config_text` (CanonicalToml) as `shard` ("" unsharded, else
+// "I/N"): creates it and writes config.toml; with `resume`, checks that config.toml and
+// shard.txt match (else UsageError: exit 2) and returns the records already done after
+// truncating a torn last line. Without `resume`, a directory that already holds results is
+// refused. Runs before any simulation.
+std::vector<nlohmann::json> PrepareCampaignDir(const std::string& dir,
+                                               const std::string& config_text,
+                                               const std::string& shard, bool resume);
+
+// Appends records and their wall times in order, each line flushed to disk.
+class RecordWriter {
+ public:
+  explicit RecordWriter(const std::string& dir);
+  ~RecordWriter();
+  RecordWriter(const RecordWriter&) = delete;
+  RecordWriter& operator=(const RecordWriter&) = delete;
+
+  void Append(const nlohmann::json& record, double wall_time_s);
+
+ private:
+  std::FILE* results_ = nullptr;
+  std::FILE* timing_ = nullptr;
+};
+
+// Joins shard directories into `out`: their config.toml must agree; results.jsonl and
+// timing.jsonl are merged in (trial, policy) order as an unsharded run writes them. Returns the
+// merged records. Throws UsageError naming the directory at fault.
+std::vector<nlohmann::json> MergeShards(const std::vector<std::string>& shards,
+                                        const std::string& out, std::string* config_text);
+
+}  // namespace mend::campaign
+
+#endif  // MEND_TOOLS_CAMPAIGN_CAMPAIGN_FILES_H_

@@ -1,0 +1,147 @@
+// Outcome discovery's probe inside one trial (`mend discover`): a recovery handler that, on the
+// first failure of the modelled action, labels what really happened (sim/outcome_labeller.h),
+// reads every test of the outcome model in that same physical state, then runs MEND's own
+// multiple outcome analysis and aborts the trial. Scoring only: the labels never reach MEND.
+#ifndef MEND_TOOLS_CAMPAIGN_OUTCOME_DISCOVERY_HANDLER_H_
+#define MEND_TOOLS_CAMPAIGN_OUTCOME_DISCOVERY_HANDLER_H_
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/exec/recovery_handler.h"
+#include "core/exec/trace_event.h"
+#include "recovery/moa_recovery_handler.h"
+#include "recovery/multiple_outcome_analysis.h"
+#include "recovery/outcome_model.h"
+#include "render/camera_renderer.h"
+#include "sim/physics/world.h"
+#include "sim/truth/outcome_labeller.h"
+
+namespace mend::campaign {
+
+//----------------------------------------------------------------------------------------------
+// Physics state
+
+// Everything of a World that changes while it runs: its mjData (copied whole) and the servo
+// set points. Restoring one puts the simulation back exactly where it was (a fault is
+// cleared). The World must outlive the snapshot.
+class PhysicsSnapshot {
+ public:
+  explicit PhysicsSnapshot(sim::World* world);
+  ~PhysicsSnapshot();
+  PhysicsSnapshot(const PhysicsSnapshot&) = delete;
+  PhysicsSnapshot& operator=(const PhysicsSnapshot&) = delete;
+
+  // Puts the world back into the captured state.
+  void Restore() const;
+
+ private:
+  sim::World* world_;
+  mjData* data_ = nullptr;
+  sim::ServoSetPoints set_points_;
+};
+
+// The label of `world`'s current state, judged after a Forward on a copy of the state (the
+// world itself is left exactly as it was).
+sim::OutcomeLabel LabelNow(sim::World* world, const sim::RockBefore& before);
+
+//----------------------------------------------------------------------------------------------
+// What one trial shows
+
+// One test of the model read in the failure state.
+struct TestValue {
+  std::string test;
+  bool acquire = false;  // an information-gathering action (else a feedback test)
+  std::string status;    // "read", "no-reading", "unknown-test", "fault", "error"
+  bool value = false;    // meaningful when status == "read"
+  std::string detail;    // the numbers behind it
+  bool read() const { return status == "read"; }
+};
+
+// One test as MEND's analysis ran it.
+struct MoaTestValue {
+  std::string test;
+  std::string status;  // as in TestValue
+  bool value = false;
+  std::vector<std::string> eliminated;
+};
+
+// MEND's multiple outcome analysis of the failure.
+struct MoaValue {
+  std::string result;      // "identified", "ambiguous", "anomaly"
+  std::string identified;  // the outcome, or "" when none was
+  std::vector<MoaTestValue> tests_run;
+  std::string why;
+};
+
+struct DiscoveryObservation {
+  enum class Kind {
+    kNotReached,    // the plan ended before the action ran (e.g. an earlier action failed)
+    kNotExecuted,   // the action failed before it moved (e.g. a constraint): no outcome
+    kActionFailed,  // the action failed: labelled, tests read, MOA run
+    kNoFailure,     // the action completed; labelled as it completed, MOA did not run
+  };
+  Kind kind = Kind::kNotReached;
+  std::string failure;        // the action's failure, or the failure that ended the plan
+  std::string failed_action;  // the action of that failure ("" when none)
+  bool labelled = false;
+  sim::OutcomeLabel label;       // truth at the failure (or at completion for kNoFailure)
+  std::vector<TestValue> tests;  // kActionFailed: every test of the model, in model order
+  std::optional<MoaValue> moa;   // kActionFailed
+  std::optional<render::CameraImage> snapshot;  // the overview camera at the labelling
+};
+
+// Decides whether an uncatalogued state of kind `kind` (UncataloguedKind) is worth a
+// snapshot; empty: never.
+using SnapshotWanted = std::function<bool(const std::string& kind)>;
+
+// The first clause of an uncatalogued label's description, without numbers: "rock knocked
+// over", "rock pushed away", "the arm on the rock", "palm on the rock outside the fingers".
+std::string UncataloguedKind(const std::string& description);
+
+//----------------------------------------------------------------------------------------------
+// The probe
+
+// Install as the trial's recovery handler and as an executive observer, and give it the world
+// from RunTrial's world_ready. It captures the rock when `model.action` is initiated, labels the
+// truth when it completes and, on its first failure, does the discovery and aborts. A failure
+// of any other action aborts too. Not thread-safe: one per trial.
+class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObserver {
+ public:
+  // `model` must outlive the handler; `rock_body` is the MJCF body of the action's object.
+  DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
+                   SnapshotWanted snapshot_wanted = {});
+
+  // RunTrial's world_ready.
+  void SetWorld(sim::World* world);
+
+  core::RecoveryDecision Recover(core::RecoveryContext& context) override;
+  void OnEvent(const core::TraceEvent& event) override;
+
+  const DiscoveryObservation& observation() const { return observation_; }
+  DiscoveryObservation& mutable_observation() { return observation_; }
+
+ private:
+  void Label();
+  std::vector<TestValue> ReadEveryTest(core::RecoveryContext& context, const core::MoaInput& input,
+                                       const core::ActionRoutines& routines,
+                                       const PhysicsSnapshot& physics,
+                                       const core::WorldModel& belief);
+
+  const recovery::OutcomeModel& model_;
+  std::string rock_body_;
+  SnapshotWanted snapshot_wanted_;
+  sim::World* world_ = nullptr;
+  int node_ = -1;  // the modelled action's node, once initiated
+  sim::RockBefore before_;
+  DiscoveryObservation observation_;
+};
+
+// A MoaValue from MEND's analysis.
+MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis);
+
+}  // namespace mend::campaign
+
+#endif  // MEND_TOOLS_CAMPAIGN_OUTCOME_DISCOVERY_HANDLER_H_

@@ -1,0 +1,76 @@
+#include "tools/cli/campaign_setup.h"
+
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "recovery/policy.h"
+#include "tools/campaign/data_dir.h"
+#include "tools/campaign/policy_run.h"
+
+namespace mend::tools {
+
+using campaign::UsageError;
+
+namespace {
+
+std::vector<std::string> SplitPolicies(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string item;
+  std::set<std::string> seen;
+  while (std::getline(in, item, ',')) {
+    if (!recovery::ParsePolicy(item)) {
+      std::string known;
+      for (const std::string& p : recovery::PolicyNames()) known += (known.empty() ? "" : ", ") + p;
+      throw UsageError("--policy " + list + ": unknown policy '" + item + "'; expected one of " +
+                       known);
+    }
+    if (!seen.insert(item).second) throw UsageError("--policy " + list + ": '" + item + "' twice");
+    out.push_back(item);
+  }
+  if (out.empty()) throw UsageError("--policy: name at least one policy");
+  return out;
+}
+
+}  // namespace
+
+campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
+                                      const CampaignFlags& flags) {
+  const std::string path =
+      flags.config.empty()
+          ? campaign::ResolveDataFile(data_dir, "bench/campaigns/standard.toml").string()
+          : flags.config;
+  std::vector<campaign::ConfigError> errors;
+  std::optional<campaign::CampaignConfig> config = campaign::LoadCampaignConfig(path, &errors);
+  if (!config) {
+    std::string text;
+    const size_t shown = std::min<size_t>(errors.size(), 20);
+    for (size_t i = 0; i < shown; ++i) text += (i ? "\n" : "") + errors[i].ToString();
+    if (errors.size() > shown) text += "\n(" + std::to_string(errors.size() - shown) + " more)";
+    throw UsageError(text.empty() ? path + ": not a campaign config" : text);
+  }
+  if (flags.trials) {
+    if (*flags.trials < 1)
+      throw UsageError("--trials " + std::to_string(*flags.trials) + ": must be at least 1");
+    config->trials = *flags.trials;
+  }
+  if (flags.seed) config->seed = *flags.seed;
+  if (!flags.policies.empty()) config->policies = SplitPolicies(flags.policies);
+  return *config;
+}
+
+ShippedKnowledge LoadShippedKnowledge(const std::filesystem::path& data_dir) {
+  core::Parsed<core::Knowledge> knowledge =
+      core::LoadKnowledgeFiles(core::DefaultKnowledgeFiles(data_dir.string()));
+  for (const core::Diagnostic& d : knowledge.diagnostics) {
+    if (d.severity == core::DiagnosticSeverity::kError) std::cerr << FormatDiagnostic(d) << "\n";
+  }
+  if (!knowledge.ok()) throw UsageError("the shipped knowledge base has errors (above)");
+  std::optional<recovery::OutcomeModels> models =
+      campaign::LoadOutcomeModels(data_dir.string(), *knowledge.value);
+  if (!models) throw UsageError("the shipped outcome models have errors (above)");
+  return {std::move(*knowledge.value), std::move(*models)};
+}
+
+}  // namespace mend::tools

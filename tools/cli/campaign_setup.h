@@ -1,0 +1,40 @@
+// What the campaign subcommands share: the config with the flags that override it, and the
+// shipped knowledge base and outcome models.
+#ifndef MEND_TOOLS_CLI_CAMPAIGN_SETUP_H_
+#define MEND_TOOLS_CLI_CAMPAIGN_SETUP_H_
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/knowledge_loader.h"
+#include "recovery/outcome_model.h"
+#include "tools/campaign/campaign_config.h"
+
+namespace mend::tools {
+
+// Flags that override a campaign config (unset: the file's value).
+struct CampaignFlags {
+  std::string config;  // empty: bench/campaigns/standard.toml
+  std::optional<int> trials;
+  std::optional<uint64_t> seed;
+  std::string policies;  // "none,mend"; empty: the file's
+};
+
+// The config `flags` name with the flags applied. Throws UsageError with every diagnostic
+// (FILE:LINE: error: KEY: message) for a bad file or flag.
+campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
+                                      const CampaignFlags& flags);
+
+// The shipped knowledge base, plans and outcome models under `data_dir`; throws UsageError
+// (after printing the diagnostics) when any has an error.
+struct ShippedKnowledge {
+  core::Knowledge knowledge;
+  recovery::OutcomeModels models;
+};
+ShippedKnowledge LoadShippedKnowledge(const std::filesystem::path& data_dir);
+
+}  // namespace mend::tools
+
+#endif  // MEND_TOOLS_CLI_CAMPAIGN_SETUP_H_

@@ -1,0 +1,179 @@
+#include "tools/cli/cmd_campaign.h"
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "tools/campaign/campaign_files.h"
+#include "tools/campaign/campaign_finish.h"
+#include "tools/campaign/campaign_runner.h"
+#include "tools/campaign/campaign_summary.h"
+#include "tools/campaign/data_dir.h"
+#include "tools/campaign/indexed_runner.h"
+#include "tools/campaign/report.h"
+#include "tools/cli/campaign_progress.h"
+#include "tools/cli/campaign_setup.h"
+
+namespace mend::tools {
+namespace {
+
+using campaign::UsageError;
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) {
+  g_interrupted = true;
+}
+
+struct CampaignOptions {
+  CampaignFlags flags;
+  int jobs = 0;
+  std::string shard;
+  bool resume = false;
+  std::string out = "campaign";
+  std::vector<std::string> merge;
+  bool no_pictures = false;
+};
+
+// "I/N" -> (I, N), 0 <= I < N.
+std::pair<int, int> ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      size_t a = 0, b = 0;
+      const int i = std::stoi(text.substr(0, slash), &a);
+      const int n = std::stoi(text.substr(slash + 1), &b);
+      if (a == slash && b == text.size() - slash - 1 && n >= 1 && i >= 0 && i < n) return {i, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw UsageError("--shard " + text + ": expected I/N with 0 <= I < N, e.g. 0/4");
+}
+
+void PrintEnd(const nlohmann::json& summary, const std::string& dir) {
+  std::cout << campaign::SummaryTable(summary);
+  std::cout << "wrote " << dir << "/results.jsonl, " << dir << "/summary.json\n";
+  std::cout << "report: " << dir << "/report.html\n";
+}
+
+int Merge(const std::filesystem::path& data_dir, const CampaignOptions& options) {
+  std::string text;
+  campaign::MergeShards(options.merge, options.out, &text);
+  std::vector<campaign::ConfigError> errors;
+  auto config = campaign::ParseCampaignConfig(text, options.out + "/config.toml", &errors);
+  if (!config) throw UsageError(options.out + "/config.toml: does not parse");
+  const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const nlohmann::json summary = campaign::FinishCampaign(
+      *config,
+      {options.out, data_dir.string(), campaign::ClampJobs(options.jobs, 64), !options.no_pictures},
+      shipped.knowledge, &shipped.models);
+  PrintEnd(summary, options.out);
+  return kExitOk;
+}
+
+int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& options) {
+  const auto data_dir = campaign::FindDataDir(global.data_dir);
+  if (!options.merge.empty()) return Merge(data_dir, options);
+  campaign::CampaignConfig config = LoadCampaign(data_dir, options.flags);
+  const auto [shard_index, shard_count] =
+      options.shard.empty() ? std::pair<int, int>{0, 1} : ParseShard(options.shard);
+  const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const int items = static_cast<int>(config.policies.size()) *
+                    ((config.trials - shard_index + shard_count - 1) / shard_count);
+  campaign::CampaignRunOptions run;
+  run.out_dir = options.out;
+  run.data_dir = data_dir.string();
+  run.jobs = campaign::ClampJobs(options.jobs ? options.jobs : config.jobs, items);
+  run.shard_index = shard_index;
+  run.shard_count = shard_count;
+  run.resume = options.resume;
+  run.stop = &g_interrupted;
+  ProgressPrinter printer;
+  run.progress = [&](const campaign::CampaignProgress& p) { printer.Update(p); };
+  std::cerr << "campaign: " << config.path << ", " << config.trials << " trials, seed "
+            << config.seed << ", policies";
+  for (const std::string& p : config.policies) std::cerr << " " << p;
+  if (shard_count > 1) std::cerr << ", shard " << options.shard;
+  std::cerr << ", " << run.jobs << " worker thread(s)\n";
+  std::signal(SIGINT, OnInterrupt);
+  const campaign::CampaignRunResult result =
+      campaign::RunCampaign(config, run, shipped.knowledge, &shipped.models);
+  std::signal(SIGINT, SIG_DFL);
+  printer.Finish();
+  const nlohmann::json summary = campaign::FinishCampaign(
+      config,
+      {options.out, data_dir.string(), run.jobs, !options.no_pictures && !result.interrupted},
+      shipped.knowledge, &shipped.models);
+  PrintEnd(summary, options.out);
+  if (result.interrupted) {
+    std::cerr << "campaign: interrupted after " << result.written << " new records; continue with "
+              << "--resume\n";
+    return kExitInterrupted;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCampaignCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
+  auto options = std::make_shared<CampaignOptions>();
+  CLI::App* command = app->add_subcommand(
+      "campaign",
+      "Run a Monte-Carlo campaign: every policy on the same sampled worlds, scored against "
+      "ground truth.\n"
+      "Trial k draws its world from the config's distributions and seed k of --seed; every "
+      "policy meets that world. Writes DIR/results.jsonl (one record per trial and policy, in "
+      "that order), DIR/timing.jsonl (wall times), DIR/summary.json, DIR/trees/, "
+      "DIR/snapshots/ and DIR/report.html, and prints the summary table.\n"
+      "Examples:\n"
+      "  mend campaign --out campaign                       the standard campaign\n"
+      "  mend campaign --trials 40 --policy none,mend --seed 7 --jobs 2 --out c\n"
+      "  mend campaign --shard 0/4 --out c/shard-0          one of four shards (Slurm: "
+      "tools/slurm/)\n"
+      "  mend campaign --merge c/shard-0 c/shard-1 c/shard-2 c/shard-3 --out c\n"
+      "  mend campaign --resume --out c                     continue after a kill\n"
+      "Exit codes: 0 done, 2 bad input, 130 interrupted (SIGINT: running trials finish, the "
+      "summary is written; continue with --resume), 1 internal.");
+  command->add_option("--config", options->flags.config,
+                      "Campaign config (TOML; default bench/campaigns/standard.toml; format: "
+                      "bench/campaigns/README.md)");
+  command->add_option("--trials", options->flags.trials, "Trials (overrides the config)");
+  command->add_option("--seed", options->flags.seed, "Campaign seed (overrides the config)");
+  command->add_option("--policy", options->flags.policies,
+                      "Policies, comma-separated: none,retry,replan,fra,moa,mend (overrides the "
+                      "config)");
+  command
+      ->add_option("--jobs", options->jobs,
+                   "Worker threads (default: the config's, else the hardware threads; at "
+                   "most twice those)")
+      ->check(CLI::Range(0, 100000));
+  command->add_option("--shard", options->shard, "Run only trials k with k % N == I (I/N)");
+  command->add_flag("--resume", options->resume,
+                    "Continue the campaign in --out (refused for another config)");
+  command->add_option("--out", options->out, "Output directory")->capture_default_str();
+  command->add_option("--merge", options->merge, "Join these shard directories into --out")
+      ->expected(1, -1);
+  command->add_flag("--no-pictures", options->no_pictures,
+                    "Skip the failure trees and outcome snapshots (faster)");
+  command->callback([=] { *exit_code = RunCampaignCommand(*global, *options); });
+}
+
+void AddReportCommand(CLI::App* app, const GlobalOptions*, int* exit_code) {
+  auto dir = std::make_shared<std::string>();
+  CLI::App* command = app->add_subcommand(
+      "report",
+      "Write DIR/report.html from a campaign directory (summary.json, results.jsonl, trees/, "
+      "snapshots/): self-contained HTML with inline SVG charts.\n"
+      "Example: mend report campaign");
+  command->add_option("DIR", *dir, "Campaign directory")->required();
+  command->callback([=] {
+    std::string error;
+    if (!campaign::WriteReport(*dir, &error)) throw UsageError(error);
+    std::cout << "report: " << *dir << "/report.html\n";
+    *exit_code = kExitOk;
+  });
+}
+
+}  // namespace mend::tools

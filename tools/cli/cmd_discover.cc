@@ -1,0 +1,224 @@
+#include "tools/cli/cmd_discover.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "core/knowledge_loader.h"
+#include "core/suggest.h"
+#include "render/image_io.h"
+#include "tools/campaign/atomic_file.h"
+#include "tools/campaign/data_dir.h"
+#include "tools/campaign/discovery_report.h"
+#include "tools/campaign/indexed_runner.h"
+#include "tools/campaign/outcome_discovery.h"
+#include "tools/campaign/outcome_discovery_tables.h"
+#include "tools/campaign/policy_run.h"
+#include "tools/cli/campaign_setup.h"
+#include "tools/cli/global_options.h"
+
+namespace mend::tools {
+namespace {
+
+// The actions discovery can sample errors for: the CLI name and the action.
+const std::vector<std::pair<std::string, std::string>> kActions = {
+    {"move-hand-to-grasp", "MOVE-HAND-TO-GRASP"}};
+
+// Progress lines on stderr, every this many trials (and at the end).
+constexpr int kProgressEvery = 10;
+
+struct DiscoverOptions {
+  std::string action;
+  int trials = 0;
+  uint64_t seed = 1;
+  std::string config;  // empty: bench/campaigns/discover-mhtg.toml
+  int jobs = -1;       // -1: not given, the hardware threads
+  std::string out;
+};
+
+int HardwareThreads() {
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+std::string ActionOrThrow(const std::string& name) {
+  std::string lower = name;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::vector<std::string> names;
+  for (const auto& [cli, action] : kActions) {
+    if (lower == cli) return action;
+    names.push_back(cli);
+  }
+  std::string all;
+  for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+  throw campaign::UsageError("--action " + name + ": unknown action" +
+                             core::DidYouMean(lower, names) + " (discovery knows: " + all + ")");
+}
+
+// The output directory, created if missing; bad input before anything runs.
+std::filesystem::path OutputDirOrThrow(const std::string& out) {
+  namespace fs = std::filesystem;
+  if (out.empty()) throw campaign::UsageError("--out DIR is required");
+  const fs::path dir(out);
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw campaign::UsageError("--out " + out + ": exists and is not a directory");
+  }
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw campaign::UsageError("--out " + out + ": cannot create the directory" +
+                               (error ? ": " + error.message() : std::string()));
+  }
+  return dir;
+}
+
+// The command line as given (from /proc/self/cmdline), shell-quoted where needed.
+std::string CommandLine(const DiscoverOptions& o) {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty()) {
+    return "mend discover --action " + o.action + " --trials " + std::to_string(o.trials) +
+           " --seed " + std::to_string(o.seed) + " --out " + o.out;
+  }
+  std::string line;
+  std::size_t start = 0;
+  for (bool first = true; start < text.size(); first = false) {
+    std::size_t end = text.find('\0', start);
+    if (end == std::string::npos) end = text.size();
+    std::string arg = text.substr(start, end - start);
+    if (first) arg = std::filesystem::path(arg).filename().string();
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789-_./=:+,@") == std::string::npos;
+    line += (line.empty() ? "" : " ") + (plain ? arg : "'" + arg + "'");
+    start = end + 1;
+  }
+  return line;
+}
+
+void PrintTotals(const campaign::DiscoveryTables& t, const std::filesystem::path& dir) {
+  std::cout << "frequencies:";
+  for (const auto& [label, count] : t.frequencies) std::cout << " " << label << " " << count << ";";
+  std::cout << "\ncontradictions of the shipped matrix: " << t.contradictions.size() << "\n";
+  for (const campaign::Contradiction& c : t.contradictions) {
+    std::printf("  %s on %s: model %d, read true in %.3f of %d\n", c.test.c_str(),
+                c.outcome.c_str(), c.model, c.empirical_fraction, c.n);
+  }
+  std::printf("moa_accuracy: %d/%d = %.3f (the right recovery: %d/%d = %.3f)\n", t.moa_correct,
+              t.moa_cases, t.moa_accuracy(), t.moa_same_recovery, t.moa_cases,
+              t.moa_recovery_accuracy());
+  std::cout << "wrote " << (dir / "discovery.json").string() << " and "
+            << (dir / "summary.md").string() << "\n";
+}
+
+int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
+  const std::string action = ActionOrThrow(options.action);
+  if (options.trials < 1) {
+    throw campaign::UsageError("--trials " + std::to_string(options.trials) +
+                               ": must be at least 1");
+  }
+  if (options.jobs != -1 && options.jobs < 1) {
+    throw campaign::UsageError("--jobs " + std::to_string(options.jobs) + ": must be at least 1");
+  }
+  const std::filesystem::path dir = OutputDirOrThrow(options.out);
+  const auto data_dir = campaign::FindDataDir(global.data_dir);
+  core::Parsed<core::Knowledge> knowledge = core::LoadDefaultKnowledge(data_dir.string());
+  if (!knowledge.ok()) {
+    for (const core::Diagnostic& d : knowledge.diagnostics)
+      std::cerr << FormatDiagnostic(d) << "\n";
+    return kExitBadInput;
+  }
+  const std::optional<recovery::OutcomeModels> models =
+      campaign::LoadOutcomeModels(data_dir.string(), *knowledge.value);
+  if (!models) return kExitBadInput;
+  const recovery::OutcomeModel* model = models->Find(action);
+  if (model == nullptr) throw campaign::UsageError("no outcome model of " + action + " is shipped");
+
+  CampaignFlags flags;
+  flags.config =
+      options.config.empty()
+          ? campaign::ResolveDataFile(data_dir, "bench/campaigns/discover-mhtg.toml").string()
+          : options.config;
+  flags.trials = options.trials;
+  flags.seed = options.seed;
+  campaign::DiscoveryOptions run;
+  run.config = LoadCampaign(data_dir, flags);
+  run.jobs = campaign::ClampJobs(options.jobs == -1 ? 0 : options.jobs, options.trials);
+  run.data_dir = data_dir.string();
+  const auto started = std::chrono::steady_clock::now();
+  run.progress = [&](int done, int total) {
+    if (done % kProgressEvery != 0 && done != total) return;
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "discover: %d/%d trials (%.1f trials/s)\n", done, total,
+                 s > 0 ? done / s : 0.0);
+  };
+  std::cout << "mend discover: " << action << " (" << model->name << "), " << options.trials
+            << " trials, seed " << options.seed << ", " << run.jobs << " worker thread(s)"
+            << std::endl;
+  const campaign::DiscoveryCampaign campaign =
+      campaign::RunDiscovery(run, *knowledge.value, *model);
+  const campaign::DiscoveryTables tables = campaign::TabulateDiscovery(campaign.records, *model);
+
+  campaign::DiscoveryReportInfo info{action,
+                                     model->name,
+                                     options.trials,
+                                     options.seed,
+                                     CommandLine(options),
+                                     campaign::DiscoveryDistributions(run.config),
+                                     {}};
+  for (const auto& [kind, snapshot] : campaign.snapshots) {
+    info.snapshots[kind] = campaign::SnapshotPath(kind);
+    std::error_code error;
+    std::filesystem::create_directories(dir / "snapshots", error);
+    if (error)
+      throw campaign::UsageError("cannot create " + (dir / "snapshots").string() + ": " +
+                                 error.message());
+    render::WritePngAtomic(dir / campaign::SnapshotPath(kind), snapshot.image);
+  }
+  campaign::WriteFileAtomically((dir / "discovery.json").string(),
+                                campaign::DiscoveryJson(info, campaign, tables).dump(2) + "\n");
+  campaign::WriteFileAtomically((dir / "summary.md").string(),
+                                campaign::DiscoverySummaryMarkdown(info, tables));
+  PrintTotals(tables, dir);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
+  auto options = std::make_shared<DiscoverOptions>();
+  CLI::App* command = app->add_subcommand(
+      "discover",
+      "Outcome discovery: run the action N times in physics (scene mjcf/pickup.xml, plan "
+      "PICKUP) under sampled servo, location, camera calibration and rock-size errors; at its "
+      "first failure label what really happened (ground truth), read every test of its outcome "
+      "model in that state, run MEND's multiple outcome analysis, and end the trial. Writes "
+      "DIR/discovery.json (frequencies, the empirical and derived test matrices, contradictions "
+      "of the shipped model, uncatalogued states, the confusion matrix, moa_accuracy, the "
+      "minimum test set of the derived matrix, one record per trial), DIR/summary.md and one "
+      "overview snapshot per kind of uncatalogued state in DIR/snapshots/. Trial i depends only "
+      "on (seed, i): the JSON is the same for any --jobs. Progress on stderr. Exits 0 when the "
+      "campaign ran, 2 on bad input.");
+  command->add_option("--action", options->action, "The action: move-hand-to-grasp")->required();
+  command->add_option("--trials", options->trials, "Number of trials (at least 1)")->required();
+  command->add_option("--seed", options->seed, "Seed of the campaign")->capture_default_str();
+  command->add_option("--config", options->config,
+                      "The worlds' distributions (a campaign config; default "
+                      "bench/campaigns/discover-mhtg.toml; its trials and seed are replaced by "
+                      "--trials and --seed)");
+  command->add_option("--jobs", options->jobs,
+                      "Worker threads, each with its own world and GL context (default: the "
+                      "hardware threads, " +
+                          std::to_string(HardwareThreads()) + " here)");
+  command->add_option("--out", options->out, "Output directory (created if missing)")->required();
+  command->callback([=] { *exit_code = RunDiscover(*global, *options); });
+}
+
+}  // namespace mend::tools

@@ -1,0 +1,155 @@
+#include "tools/cli/cmd_eye_eval.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "render/image_io.h"
+#include "sim/truth/eye_evaluation.h"
+#include "tools/campaign/data_dir.h"
+#include "tools/cli/global_options.h"
+
+namespace mend::tools {
+namespace {
+
+struct EyeEvalOptions {
+  std::string scene = "mjcf/pickup.xml";
+  int placements = 50;
+  uint64_t seed = 1;
+  double calibration_error = 0.01;
+  double approach_height = 0.15;
+  std::string json;
+};
+
+nlohmann::json StatsJson(const sim::ErrorStats& stats) {
+  return {{"count", stats.count},
+          {"mean_mm", stats.mean_mm},
+          {"p95_mm", stats.p95_mm},
+          {"max_mm", stats.max_mm}};
+}
+
+nlohmann::json SweepJson(const sim::EyeEvalSummary& summary) {
+  nlohmann::json placements = nlohmann::json::array();
+  for (const sim::PlacementScore& p : summary.placements) {
+    placements.push_back({{"truth", p.truth},
+                          {"yaw", p.yaw},
+                          {"located", p.located},
+                          {"lrth", p.lrth},
+                          {"locate_error_mm", 1000 * p.locate_error},
+                          {"lrth_error_mm", 1000 * p.lrth_error},
+                          {"width_error_mm", 1000 * p.width_error},
+                          {"height_error_mm", 1000 * p.height_error},
+                          {"detail", p.detail}});
+  }
+  return {{"locate_mean_mm", summary.locate.mean_mm},
+          {"locate_p95_mm", summary.locate.p95_mm},
+          {"lrth_mean_mm", summary.lrth.mean_mm},
+          {"lrth_p95_mm", summary.lrth.p95_mm},
+          {"width_mean_mm", summary.width.mean_mm},
+          {"width_p95_mm", summary.width.p95_mm},
+          {"height_mean_mm", summary.height.mean_mm},
+          {"height_p95_mm", summary.height.p95_mm},
+          {"locate", StatsJson(summary.locate)},
+          {"lrth", StatsJson(summary.lrth)},
+          {"per_placement", placements}};
+}
+
+void PrintRow(const char* what, const sim::ErrorStats& stats, int of) {
+  std::printf("  %-26s answered %3d/%-3d  mean %6.1f mm  p95 %6.1f mm  max %6.1f mm\n", what,
+              stats.count, of, stats.mean_mm, stats.p95_mm, stats.max_mm);
+}
+
+sim::EyeEvalSummary Sweep(sim::World* world, const EyeEvalOptions& options, double sigma) {
+  sim::EyeEvalConfig config;
+  config.placements = options.placements;
+  config.seed = options.seed;
+  config.calibration_sigma = sigma;
+  config.approach_height = options.approach_height;
+  const sim::EyeEvalSummary summary = sim::RunEyeEvaluation(world, config);
+  std::printf("calibration error sigma %.3f m / %.2f deg per axis:\n", sigma, sigma / 0.01);
+  PrintRow("LOCATE position", summary.locate, options.placements);
+  PrintRow("LOCATE-RELATIVE-TO-HAND", summary.lrth, options.placements);
+  PrintRow("width |error|", summary.width, options.placements);
+  PrintRow("height |error|", summary.height, options.placements);
+  return summary;
+}
+
+int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
+  auto data_dir = campaign::FindDataDir(global.data_dir);
+  auto scene = campaign::ResolveDataFile(data_dir, options.scene);
+  sim::World world(scene.string());
+  std::printf("mend eye-eval: %d placements, seed %llu\n", options.placements,
+              static_cast<unsigned long long>(options.seed));
+  const sim::EyeEvalSummary ideal = Sweep(&world, options, 0.0);
+  const bool miscalibrated = options.calibration_error > 0;
+  const sim::EyeEvalSummary biased =
+      miscalibrated ? Sweep(&world, options, options.calibration_error) : ideal;
+  const int n = options.placements;
+  const bool locate_met = ideal.locate.count == n && ideal.locate.p95_mm <= 10.0;
+  std::printf("target: LOCATE p95 <= 10 mm with no calibration error: %.1f mm, %s\n",
+              ideal.locate.p95_mm, locate_met ? "MET" : "NOT MET");
+  bool lrth_met = true;
+  if (miscalibrated) {
+    lrth_met = biased.lrth.count == n && biased.lrth.p95_mm <= biased.locate.p95_mm / 3;
+    std::printf(
+        "target: LOCATE-RELATIVE-TO-HAND p95 <= LOCATE p95 / 3 with the calibration "
+        "error: %.1f <= %.1f mm, %s\n",
+        biased.lrth.p95_mm, biased.locate.p95_mm / 3, lrth_met ? "MET" : "NOT MET");
+  }
+  if (!options.json.empty()) {
+    nlohmann::json json = SweepJson(biased);
+    json["placements"] = n;
+    json["seed"] = options.seed;
+    json["calibration_error_m"] = options.calibration_error;
+    json["calibration_error_deg"] = options.calibration_error / 0.01;
+    json["zero_calibration_error"] = SweepJson(ideal);
+    json["target_locate_met"] = locate_met;
+    json["target_lrth_met"] = lrth_met;
+    render::WriteFileAtomic(options.json, json.dump(2) + "\n");
+    std::cout << "wrote " << options.json << "\n";
+  }
+  return locate_met && lrth_met ? kExitOk : kExitNotAchieved;
+}
+
+}  // namespace
+
+void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
+  auto options = std::make_shared<EyeEvalOptions>();
+  CLI::App* command = app->add_subcommand(
+      "eye-eval",
+      "Measure the EYE: put the rock at N random reachable poses in view, and report the "
+      "position error (mean, p95, max; mm) of LOCATE and of LOCATE-RELATIVE-TO-HAND (after "
+      "APPROACH: the hand 15 cm above the located rock and 8 cm beyond it from the head) "
+      "against ground truth, and LOCATE's width and height errors; once with a perfectly "
+      "calibrated head and once with the calibration error. JSON: the keys locate_mean_mm, "
+      "locate_p95_mm, lrth_mean_mm, lrth_p95_mm (and width/height) are those with the "
+      "calibration error; zero_calibration_error holds the same without. Exits 0 when both "
+      "targets are met (no calibration error: LOCATE p95 <= 10 mm; with it: "
+      "LOCATE-RELATIVE-TO-HAND p95 <= a third of LOCATE's), 3 when not.");
+  command->add_option("--placements", options->placements, "Number of rock placements")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the placements and calibration errors")
+      ->capture_default_str();
+  command
+      ->add_option("--calibration-error", options->calibration_error,
+                   "SIGMA_M: the stereo head's true pose differs from its calibration, drawn "
+                   "per placement: an offset of SIGMA_M metres (standard deviation per world "
+                   "axis) and a rotation of 1 degree per 0.01 m of SIGMA_M (standard deviation "
+                   "per axis, about the head's centre). 0.01 = 1 cm / 1 degree; 0: only the "
+                   "calibrated sweep")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
+  command
+      ->add_option("--approach-height", options->approach_height,
+                   "Height of the hand's grasp point above the located rock's top for "
+                   "LOCATE-RELATIVE-TO-HAND (m)")
+      ->check(CLI::Range(0.05, 0.4))
+      ->capture_default_str();
+  command->add_option("--json", options->json, "Also write the results to this JSON file");
+  command->add_option("--scene", options->scene, "Scene file holding rock1")->capture_default_str();
+  command->callback([=] { *exit_code = RunEyeEval(*global, *options); });
+}
+
+}  // namespace mend::tools

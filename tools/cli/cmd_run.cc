@@ -1,0 +1,219 @@
+#include "tools/cli/cmd_run.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "core/exec/trace_printer.h"
+#include "core/knowledge_loader.h"
+#include "tools/campaign/atomic_file.h"
+#include "tools/campaign/campaign_trial.h"
+#include "tools/campaign/data_dir.h"
+#include "tools/cli/campaign_setup.h"
+#include "tools/cli/global_options.h"
+#include "tools/cli/policy_run_text.h"
+#include "tools/cli/trial_video.h"
+
+namespace mend::tools {
+namespace {
+
+struct RunOptions {
+  std::string plan;
+  std::vector<std::string> args;
+  std::vector<std::string> plan_files;
+  std::string kb;
+  std::string scene;
+  uint64_t seed = 1;
+  bool seed_given = false;
+  bool trace = false;
+  std::string json;
+  std::string video;
+  std::string policy = "fra";
+  int budget = 3;
+  std::string config;  // a campaign config: run its trial `trial` (a replay)
+  int trial = -1;
+};
+
+// The scene a plan runs in when --scene is not given: one with stations when it needs them.
+std::string DefaultScene(const RunOptions& options) {
+  bool stations = options.plan == "COLLECT";
+  for (const std::string& arg : options.args) stations = stations || arg.rfind("STATION", 0) == 0;
+  return stations ? "mjcf/collect.xml" : "mjcf/pickup.xml";
+}
+
+// The knowledge base and plans: --kb (or the shipped actions.kb), the shipped plans, and
+// every --plan-file. Prints the diagnostics and returns nothing when any file has an error.
+std::optional<core::Knowledge> LoadKnowledge(const std::filesystem::path& data_dir,
+                                             const RunOptions& options) {
+  std::vector<std::string> files = core::DefaultKnowledgeFiles(data_dir.string());
+  if (!options.kb.empty()) files.front() = options.kb;  // the shipped actions.kb comes first
+  files.insert(files.end(), options.plan_files.begin(), options.plan_files.end());
+  core::Parsed<core::Knowledge> knowledge = core::LoadKnowledgeFiles(files);
+  for (const core::Diagnostic& d : knowledge.diagnostics) {
+    if (d.severity == core::DiagnosticSeverity::kError)
+      std::cerr << core::FormatDiagnostic(d) << "\n";
+  }
+  if (!knowledge.ok()) return std::nullopt;
+  return std::move(*knowledge.value);
+}
+
+// `mend run --config FILE --trial K`: trial K of that campaign under --policy, with the
+// campaign's record (exactly the line results.jsonl holds for it) on stdout or in --json.
+int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& options) {
+  if (options.trial < 0) throw campaign::UsageError("--config needs --trial K (K >= 0)");
+  const auto data_dir = campaign::FindDataDir(global.data_dir);
+  CampaignFlags flags;
+  flags.config = options.config;
+  if (options.seed_given) flags.seed = options.seed;
+  const campaign::CampaignConfig config = LoadCampaign(data_dir, flags);
+  if (options.trial >= config.trials) {
+    throw campaign::UsageError("--trial " + std::to_string(options.trial) + ": the campaign has " +
+                               std::to_string(config.trials) + " trials (0.." +
+                               std::to_string(config.trials - 1) + ")");
+  }
+  PolicyFromFlag(options.policy);
+  if (!options.json.empty()) campaign::CheckOutputFile(options.json);
+  const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  core::TracePrinter printer(std::cout);
+  std::vector<core::ExecutiveObserver*> observers;
+  if (options.trace) observers.push_back(&printer);
+  std::unique_ptr<TrialVideo> video;
+  sim::StepHook hook;
+  if (!options.video.empty()) {
+    video = std::make_unique<TrialVideo>(options.video);
+    hook = [&](sim::World& world) { video->OnStep(world); };
+  }
+  const campaign::CampaignTrial trial =
+      campaign::RunCampaignTrial(config, options.trial, options.policy, data_dir.string(),
+                                 shipped.knowledge, &shipped.models, observers, hook);
+  if (video) video->Finish();
+  if (trial.run) std::cout << FormatPolicyRun(*trial.run);
+  const std::string line = trial.record.dump() + "\n";
+  if (options.json.empty()) {
+    std::cout << line;
+  } else {
+    campaign::WriteFileAtomically(options.json, line);
+    std::cout << "wrote " << options.json << "\n";
+  }
+  if (video) std::cout << "wrote " << options.video << " (" << video->frames() << " frames)\n";
+  return trial.record["success"].get<bool>() ? kExitOk : kExitNotAchieved;
+}
+
+int RunPlan(const GlobalOptions& global, const RunOptions& options) {
+  if (!options.config.empty()) return RunCampaignTrialCommand(global, options);
+  if (options.plan.empty())
+    throw campaign::UsageError("run: give --plan NAME (or --config FILE --trial K)");
+  if (!options.json.empty()) campaign::CheckOutputFile(options.json);
+  const recovery::Policy policy = PolicyFromFlag(options.policy);
+  const auto data_dir = campaign::FindDataDir(global.data_dir);
+  std::optional<core::Knowledge> knowledge = LoadKnowledge(data_dir, options);
+  if (!knowledge) return kExitBadInput;
+
+  sim::TrialConfig config;
+  config.scene = campaign::ResolveDataFile(
+                     data_dir, options.scene.empty() ? DefaultScene(options) : options.scene)
+                     .string();
+  config.plan = options.plan;
+  config.args = options.args;
+  config.seed = options.seed;
+  // the seed draws the background errors of a real arm: small servo errors at every MOVETO
+  // and potentiometer offsets, well below the actions' tolerances (as in the scenarios)
+  config.arm_errors.servo_probability = 1.0;
+  config.arm_errors.servo_sigma = {0.0004, 0.0004, 0.0004, 0.001, 0.001, 0.001};
+  config.arm_errors.pot_sigma = {0.0002, 0.0002, 0.0002, 0.0005, 0.0005, 0.0005, 0.0002, 0.0002};
+
+  core::TracePrinter printer(std::cout);
+  std::vector<core::ExecutiveObserver*> observers;
+  if (options.trace) observers.push_back(&printer);
+  std::unique_ptr<TrialVideo> video;
+  sim::StepHook hook;
+  if (!options.video.empty()) {
+    video = std::make_unique<TrialVideo>(options.video);
+    hook = [&](sim::World& world) { video->OnStep(world); };
+  }
+  // the outcome models are checked against --kb, so only policies that use them load them
+  std::optional<recovery::OutcomeModels> models;
+  if (policy == recovery::Policy::kMoa || policy == recovery::Policy::kMend) {
+    models = campaign::LoadOutcomeModels(data_dir.string(), *knowledge);
+    if (!models) return kExitBadInput;
+  }
+  recovery::PolicyOptions policy_options;
+  policy_options.fra.max_patches = options.budget;
+  if (models) policy_options.outcome_models = &*models;
+  const campaign::PolicyRun run =
+      campaign::RunWithPolicy(config, *knowledge, policy, policy_options, observers, hook);
+  const sim::TrialResult& result = run.result;
+  if (video) video->Finish();
+  if (result.run.status == core::RunStatus::kBadInput) {
+    for (const core::Diagnostic& d : result.run.diagnostics) {
+      std::cerr << "mend run: error: " << d.message << "\n";
+    }
+    return kExitBadInput;
+  }
+  std::cout << FormatPolicyRun(run);
+  if (!options.json.empty()) {
+    campaign::WriteFileAtomically(options.json,
+                                  campaign::PolicyRunToJson(config, run).dump(2) + "\n");
+    std::cout << "wrote " << options.json << "\n";
+  }
+  if (video) std::cout << "wrote " << options.video << " (" << video->frames() << " frames)\n";
+  return result.run.status == core::RunStatus::kAchieved ? kExitOk : kExitNotAchieved;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app->add_subcommand(
+      "run",
+      "Execute one plan with MEND in physics and print the final execution trace.\n"
+      "Example: mend run --plan PICKUP --args ROCK1 --seed 1 --json out.json\n"
+      "         mend run --plan COLLECT --args ROCK1 STATION1 --trace\n"
+      "Failures go to the recovery policy (--policy): none aborts at the first failure; retry "
+      "repeats the failed action (at most twice each); replan discards the failed action's "
+      "beliefs, runs LOCATE again and re-enters the plan at the latest step whose kernel "
+      "holds (the baselines of thesis 1.3, no failure analysis); fra "
+      "(the default) runs failure reason analysis and the PLAN-PATCHER; moa runs multiple "
+      "outcome analysis (core/knowledge/outcomes/*.kb) and the identified outcome's recovery; "
+      "mend runs FRA and lets DECIDER send COMPLEX reasons to MOA (thesis 5.5).\n"
+      "Exit codes: 0 task achieved, 3 aborted / human aid needed, 2 bad input, 1 internal.");
+  command->add_option("--plan", options->plan, "Plan (or action) to run, e.g. PICKUP");
+  command->add_option("--config", options->config,
+                      "Campaign config: run its trial --trial K under --policy and print the "
+                      "record the campaign writes for it (a replay; --seed overrides the "
+                      "campaign seed)");
+  command->add_option("--trial", options->trial, "With --config: the trial to run (0-based)");
+  command->add_option("--args", options->args, "Constant arguments, e.g. ROCK1 STATION1");
+  command->add_option("--plan-file", options->plan_files, "Extra .plan files (repeatable)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--kb", options->kb, "Knowledge base instead of core/knowledge/actions.kb")
+      ->check(CLI::ExistingFile);
+  command->add_option("--scene", options->scene,
+                      "MJCF scene (default: mjcf/collect.xml for plans with a station, else "
+                      "mjcf/pickup.xml)");
+  CLI::Option* seed =
+      command
+          ->add_option(
+              "--seed", options->seed,
+              "Seed of the trial's background errors (small servo errors, potentiometer offsets)")
+          ->capture_default_str();
+  command->add_flag("--trace", options->trace,
+                    "Print the flow of control and data between MEND and the operative modules");
+  command->add_option("--json", options->json, "Write the final trace and status as JSON");
+  command->add_option("--video", options->video,
+                      "Record the trial from the overview camera (.avi, MJPG)");
+  command
+      ->add_option("--policy", options->policy,
+                   "Recovery policy: none, retry, replan, fra, moa or mend")
+      ->capture_default_str();
+  command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  command->callback([=] {
+    options->seed_given = seed->count() > 0;
+    *exit_code = RunPlan(*global, *options);
+  });
+}
+
+}  // namespace mend::tools

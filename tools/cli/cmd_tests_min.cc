@@ -1,0 +1,213 @@
+#include "tools/cli/cmd_tests_min.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "recovery/outcome_model_parser.h"
+#include "recovery/test_matrix.h"
+#include "recovery/test_policy.h"
+#include "recovery/test_selection.h"
+#include "tools/campaign/atomic_file.h"
+#include "tools/campaign/data_dir.h"
+#include "tools/cli/global_options.h"
+
+namespace mend::tools {
+namespace {
+
+struct TestsMinOptions {
+  std::string file;
+  bool costs = false;
+  bool priors = false;
+  bool greedy = false;
+  std::string json;
+  std::string model;  // for an outcome-model file
+};
+
+struct TestsMinResult {
+  std::vector<std::pair<int, int>> unseparated;
+  recovery::TestSelection selection;
+  std::optional<recovery::TestPolicy> policy;
+};
+
+// The matrix of an outcome-model file (core/knowledge/outcomes/*.kb): the model named --model,
+// or the file's only one; every test, feedback and information-gathering, with their costs.
+recovery::TestMatrix LoadModelMatrix(const TestsMinOptions& options, const std::string& text) {
+  core::Parsed<recovery::OutcomeModels> models = recovery::ParseOutcomeModels(text, options.file);
+  if (!models.ok()) throw campaign::UsageError(core::FormatDiagnostic(models.diagnostics.front()));
+  const std::vector<recovery::OutcomeModel>& all = models.value->models;
+  const recovery::OutcomeModel* model = nullptr;
+  std::string names;
+  for (const recovery::OutcomeModel& m : all) names += (names.empty() ? "" : ", ") + m.name;
+  if (!options.model.empty()) {
+    model = models.value->FindByName(options.model);
+    if (model == nullptr) {
+      throw campaign::UsageError(options.file + ": error: no outcome model " + options.model +
+                                 " (the file has " + names + ")");
+    }
+  } else if (all.size() == 1) {
+    model = &all.front();
+  } else {
+    throw campaign::UsageError(options.file + ": error: " + std::to_string(all.size()) +
+                               " outcome models (" + names + "); choose one with --model");
+  }
+  return recovery::WithObjective(model->Matrix(), options.costs, options.priors);
+}
+
+recovery::TestMatrix LoadMatrix(const TestsMinOptions& options) {
+  std::ifstream in(options.file, std::ios::binary);
+  if (!in) throw campaign::UsageError(options.file + ": error: cannot open test matrix file");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (std::filesystem::path(options.file).extension() == ".kb") {
+    if (options.priors)
+      throw campaign::UsageError(options.file + ": error: outcome models have no priors");
+    return LoadModelMatrix(options, text.str());
+  }
+  if (!options.model.empty()) {
+    throw campaign::UsageError("--model " + options.model + ": only for outcome-model (.kb) files");
+  }
+  recovery::TestMatrixLoad load = recovery::ParseTestMatrix(text.str(), options.file);
+  if (!load.matrix) throw campaign::UsageError(load.error);
+  if (options.costs && !load.matrix->has_costs) {
+    throw campaign::UsageError(options.file +
+                               ": error: --costs given, but the file has no 'cost' column");
+  }
+  if (options.priors && !load.matrix->has_priors) {
+    throw campaign::UsageError(options.file +
+                               ": error: --priors given, but the file has no 'prior' row");
+  }
+  return recovery::WithObjective(*load.matrix, options.costs, options.priors);
+}
+
+std::string Number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+void PrintText(const recovery::TestMatrix& m, const TestsMinOptions& options,
+               const TestsMinResult& result) {
+  std::cout << options.file << ": " << m.NumOutcomes() << " outcomes, " << m.NumTests()
+            << " tests\n";
+  if (result.unseparated.empty()) {
+    std::cout << "sufficient: yes (every pair of outcomes is separated by a test)\n";
+  } else {
+    std::cout << "sufficient: no; " << result.unseparated.size() << " pair(s) no test separates:\n";
+    for (auto [a, b] : result.unseparated) {
+      std::cout << "  " << m.outcomes[a] << " / " << m.outcomes[b] << "\n";
+    }
+  }
+  const auto& s = result.selection;
+  std::cout << (options.greedy ? "greedy" : "minimum") << " test set ("
+            << (result.unseparated.empty() ? "sufficient" : "separates every separable pair")
+            << "): " << s.tests.size() << " test(s)";
+  if (options.costs) std::cout << ", total cost " << Number(s.cost);
+  std::cout << (s.optimal ? ", proven optimal" : ", not proven optimal");
+  if (options.greedy) std::cout << " (greedy: within 1 + 2 ln n of the optimum)";
+  std::cout << "\n";
+  for (int t : s.tests) std::cout << "  " << m.tests[t] << "\n";
+  if (!result.policy) {
+    std::cout << "policy: not computed (more than " << recovery::kMaxPolicyOutcomes
+              << " outcomes)\n";
+    return;
+  }
+  std::cout << "policy (least expected " << (options.costs ? "cost" : "number of tests")
+            << " under " << (options.priors ? "the given" : "uniform")
+            << " priors: " << Number(result.policy->expected_cost) << "):\n"
+            << recovery::FormatTestPolicy(m, *result.policy);
+}
+
+nlohmann::json PolicyNodeJson(const recovery::TestMatrix& m, const recovery::TestPolicy& policy,
+                              int index) {
+  const recovery::PolicyNode& node = policy.nodes[index];
+  nlohmann::json json;
+  if (node.test < 0) {
+    json["outcomes"] = nlohmann::json::array();
+    for (int o : node.outcomes) json["outcomes"].push_back(m.outcomes[o]);
+    return json;
+  }
+  json["test"] = m.tests[node.test];
+  json["if_true"] = PolicyNodeJson(m, policy, node.if_true);
+  json["if_false"] = PolicyNodeJson(m, policy, node.if_false);
+  return json;
+}
+
+nlohmann::json ResultJson(const recovery::TestMatrix& m, const TestsMinOptions& options,
+                          const TestsMinResult& result) {
+  nlohmann::json json;
+  json["file"] = options.file;
+  json["outcomes"] = m.outcomes;
+  json["tests"] = m.tests;
+  json["sufficient"] = result.unseparated.empty();
+  json["unseparated_pair"] = nullptr;
+  if (!result.unseparated.empty()) {
+    auto [a, b] = result.unseparated.front();
+    json["unseparated_pair"] = {m.outcomes[a], m.outcomes[b]};
+  }
+  json["min_tests"] = nlohmann::json::array();
+  for (int t : result.selection.tests) json["min_tests"].push_back(m.tests[t]);
+  json["min_size"] = result.selection.tests.size();
+  json["min_cost"] = result.selection.cost;
+  json["optimal"] = result.selection.optimal;
+  json["method"] = options.greedy ? "greedy" : "branch-and-bound";
+  json["policy"] = nullptr;
+  if (result.policy) {
+    json["policy"] = {{"expected_cost", result.policy->expected_cost},
+                      {"tree", PolicyNodeJson(m, *result.policy, 0)}};
+  }
+  return json;
+}
+
+int RunTestsMin(const TestsMinOptions& options) {
+  recovery::TestMatrix matrix = LoadMatrix(options);
+  TestsMinResult result;
+  result.unseparated = recovery::UnseparatedPairs(matrix);
+  result.selection =
+      options.greedy ? recovery::GreedyTestSet(matrix) : recovery::MinimumTestSet(matrix);
+  if (matrix.NumOutcomes() <= recovery::kMaxPolicyOutcomes) {
+    result.policy = recovery::OptimalTestPolicy(matrix);
+  }
+  PrintText(matrix, options, result);
+  if (!options.json.empty()) {
+    campaign::WriteFileAtomically(options.json, ResultJson(matrix, options, result).dump(2) + "\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddTestsMinCommand(CLI::App* app, const GlobalOptions* /*global*/, int* exit_code) {
+  auto options = std::make_shared<TestsMinOptions>();
+  CLI::App* command = app->add_subcommand(
+      "tests-min",
+      "Minimal test selection (thesis Appendix 2) for a test-by-outcome matrix in CSV: first "
+      "row outcome names, first column test names, entries 1 (must be true), -1 (must be "
+      "false), 0 (either); optional 'cost' column and 'prior' row. Prints whether the matrix "
+      "is sufficient (else the pairs no test separates), a minimum test set proven optimal by "
+      "branch and bound, and the test policy of least expected cost as a decision tree. FILE "
+      "may also be an outcome model (core/knowledge/outcomes/*.kb): its feedback tests and "
+      "information-gathering actions, with their costs.\n"
+      "Example: mend tests-min core/knowledge/outcomes/move_hand_to_grasp.kb --costs");
+  command->add_option("FILE", options->file, "Test matrix (.csv) or outcome model (.kb)")
+      ->required();
+  command->add_option("--model", options->model,
+                      "The outcome model of a .kb file with several (by name)");
+  command->add_flag("--costs", options->costs,
+                    "Minimise total cost (the 'cost' column) instead of the number of tests");
+  command->add_flag("--priors", options->priors,
+                    "Use the 'prior' row as outcome priors for the policy (default uniform)");
+  command->add_flag("--greedy", options->greedy,
+                    "Greedy set cover instead of the exact search, for large inputs: within "
+                    "1 + 2 ln n of the optimum (n outcomes)");
+  command->add_option("--json", options->json, "Also write the result as JSON to this file");
+  command->callback([=] { *exit_code = RunTestsMin(*options); });
+}
+
+}  // namespace mend::tools
