@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "render/gl_context.h"
@@ -11,15 +12,25 @@ namespace mend::render {
 
 struct CameraRenderer::Impl {
   const mjModel* model;
+  std::array<int, 6> structure;  // what the context holds of the model (Rebind checks it)
   mjvScene scene;
   mjvCamera camera;
   mjvOption option;
   mjrContext context;
 };
 
+namespace {
+
+std::array<int, 6> Structure(const mjModel* m) {
+  return {m->nbody, m->ngeom, m->nmesh, m->ntex, m->nskin, m->nhfield};
+}
+
+}  // namespace
+
 CameraRenderer::CameraRenderer(const mjModel* model, const RenderOptions& options)
     : impl_(std::make_unique<Impl>()), options_(options) {
   impl_->model = model;
+  impl_->structure = Structure(model);
   mjv_defaultScene(&impl_->scene);
   mjv_defaultCamera(&impl_->camera);
   mjv_defaultOption(&impl_->option);
@@ -53,6 +64,12 @@ CameraRenderer::~CameraRenderer() {
 
 const mjModel* CameraRenderer::model() const {
   return impl_->model;
+}
+
+bool CameraRenderer::Rebind(const mjModel* model) {
+  if (Structure(model) != impl_->structure) return false;
+  impl_->model = model;
+  return true;
 }
 
 void CameraRenderer::set_shadows(bool on) {
@@ -110,6 +127,8 @@ CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int heig
     std::copy_n(saved.xmat.begin(), 9, data->cam_xmat + 9 * camera);
   }
   mjrRect viewport{0, 0, width, height};
+  // several renderers share a thread's GL context (one per scene): bind this one's buffer
+  mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   mjr_render(viewport, &impl_->scene, &impl_->context);
 
   std::vector<unsigned char> rgb(width * height * 3);

@@ -46,6 +46,12 @@ class CameraRenderer {
   CameraImage Render(mjData* data, int camera, int width, int height,
                      const CameraPose* pose = nullptr);
 
+  // Renders `model` from now on instead of the one it was made for: a copy of the same scene
+  // whose sizes, poses or masses differ (the GL context holds only meshes, textures, skins
+  // and height fields, which must be the same). False, and nothing changed, when the model
+  // has another structure. Saves the 0.1 s of making a context per trial.
+  bool Rebind(const mjModel* model);
+
   // Turns the shadows on or off for the following renders.
   void set_shadows(bool on);
 

@@ -2,6 +2,8 @@
 
 #include <GL/gl.h>
 
+#include <cstdlib>
+#include <mutex>
 #include <vector>
 
 #if defined(MEND_GL_OSMESA)
@@ -15,6 +17,20 @@
 
 namespace mend::render {
 
+namespace {
+
+// One llvmpipe rasterizer thread per context, unless the user chose otherwise: the campaign's
+// worker threads are the parallelism, and llvmpipe's own threads (as many as cores, per
+// context) oversubscribe the machine. Measured on 2 cores: --jobs 2 gave 1.48x the
+// throughput of --jobs 1 with llvmpipe's threads, 1.82x without (bench/campaign).
+// Once per process, before the first context: the other threads wait here for it.
+void OneRasterizerThread() {
+  static std::once_flag once;
+  std::call_once(once, [] { setenv("LP_NUM_THREADS", "1", /*overwrite=*/0); });
+}
+
+}  // namespace
+
 #if defined(MEND_GL_OSMESA)
 
 const char* CompiledGlBackend() {
@@ -27,6 +43,7 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+  OneRasterizerThread();
   impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (impl_->context == nullptr) throw RenderError("OSMesa: cannot create a GL context");
   constexpr int kSize = 16;
@@ -65,6 +82,7 @@ std::string EglError(const char* what) {
 }  // namespace
 
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+  OneRasterizerThread();
   // a plain eglGetDisplay fails without a display (0x3001): ask for Mesa's surfaceless one
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));

@@ -5,7 +5,10 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <regex>
 
 #include "sim/physics/mujoco_errors.h"
@@ -37,11 +40,54 @@ std::string FormatLoadError(const std::string& path, const std::string& mujoco_m
   return path + (line.empty() ? "" : ":" + line) + ": error: " + text;
 }
 
+namespace {
+
+// Compiled models by path, with the file's size and time when compiled: a campaign loads the
+// same scene for every trial, and compiling it costs far more than copying it.
+class ModelCache {
+ public:
+  // A copy of the cached model of `path` if the file has not changed since, or null.
+  mjModel* Find(const std::string& path, uintmax_t size, std::filesystem::file_time_type time) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = models_.find(path);
+    if (it == models_.end() || it->second.size != size || it->second.time != time) return nullptr;
+    return mj_copyModel(nullptr, it->second.model.get());
+  }
+  void Keep(const std::string& path, uintmax_t size, std::filesystem::file_time_type time,
+            const mjModel* model) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    models_[path] = {size, time, ModelPtr(mj_copyModel(nullptr, model))};
+  }
+
+ private:
+  struct Entry {
+    uintmax_t size;
+    std::filesystem::file_time_type time;
+    ModelPtr model;
+  };
+  std::mutex mutex_;
+  std::map<std::string, Entry> models_;
+};
+
+ModelCache& Cache() {
+  static ModelCache* cache = new ModelCache;  // never destroyed: used until exit
+  return *cache;
+}
+
+}  // namespace
+
 ModelPtr LoadModel(const std::string& path) {
   InstallMujocoHandlers();
   std::ifstream probe(path);
   if (!probe) {
     throw ModelError(path + ": error: cannot open model file: " + std::strerror(errno));
+  }
+  // an included file's change is not seen: scenes change between runs, not within one
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec);
+  if (!ec) {
+    if (mjModel* cached = Cache().Find(path, size, time)) return ModelPtr(cached);
   }
   std::array<char, 2048> error{};
   mjModel* model = nullptr;
@@ -51,6 +97,7 @@ ModelPtr LoadModel(const std::string& path) {
     throw ModelError(path + ": error: " + e.what());
   }
   if (model == nullptr) throw ModelError(FormatLoadError(path, error.data()));
+  if (!ec) Cache().Keep(path, size, time, model);
   return ModelPtr(model);
 }
 

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
 
 #include "render/gl_context.h"
 #include "render/hand_locator.h"
@@ -28,6 +31,20 @@ std::string Lower(std::string text) {
   return text;
 }
 
+// This thread's renderer of `world`'s scene with `options`: made once per scene and thread
+// (making a GL context costs about 0.1 s) and bound to each new World's copy of the model.
+render::CameraRenderer* ThreadRenderer(const World* world, const render::RenderOptions& options) {
+  render::EnsureThreadGlContext();
+  thread_local std::map<std::string, std::unique_ptr<render::CameraRenderer>> renderers;
+  const std::string key = world->path() + (options.shadows ? "|shadows|" : "|flat|") +
+                          std::to_string(options.multisamples);
+  std::unique_ptr<render::CameraRenderer>& renderer = renderers[key];
+  if (!renderer || !renderer->Rebind(world->model())) {
+    renderer = std::make_unique<render::CameraRenderer>(world->model(), options);
+  }
+  return renderer.get();
+}
+
 }  // namespace
 
 MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError* calibration,
@@ -37,9 +54,14 @@ MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError*
   rig_.right = world->index().eye_right;
   rig_.width = config.width;
   rig_.height = config.height;
-  render::EnsureThreadGlContext();
-  renderer_ = std::make_unique<render::CameraRenderer>(world->model(), config.render);
+  renderer_ = ThreadRenderer(world, config.render);
   belief_ = mj_makeData(world->model());
+}
+
+render::CameraRenderer* MujocoEye::Renderer() {
+  // another eye of this thread may have bound the shared renderer to its own world
+  if (!renderer_->Rebind(world_->model())) renderer_ = ThreadRenderer(world_, config_.render);
+  return renderer_;
 }
 
 MujocoEye::~MujocoEye() {
@@ -73,15 +95,15 @@ render::StereoPair MujocoEye::Capture() {
   mj_kinematics(world_->model(), d);
   mj_camlight(world_->model(), d);
   if (calibration_ == nullptr || calibration_->none()) {
-    return render::CaptureStereo(renderer_.get(), d, belief_, rig_);
+    return render::CaptureStereo(Renderer(), d, belief_, rig_);
   }
   const std::array<render::CameraPose, 2> truth = calibration_->TruePoses(d, rig_.left, rig_.right);
-  return render::CaptureStereo(renderer_.get(), d, belief_, rig_, &truth);
+  return render::CaptureStereo(Renderer(), d, belief_, rig_, &truth);
 }
 
 render::StereoPair MujocoEye::CaptureBelief() {
   UpdateBelief();
-  return render::CaptureStereo(renderer_.get(), belief_, belief_, rig_);
+  return render::CaptureStereo(Renderer(), belief_, belief_, rig_);
 }
 
 bool MujocoEye::ObjectColour(const std::string& object, render::ColourClass* colour,

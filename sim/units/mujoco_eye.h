@@ -71,7 +71,9 @@ class MujocoEye : public core::EyeUnit {
   const CameraCalibrationError* calibration_;
   EyeConfig config_;
   render::StereoRig rig_;
-  std::unique_ptr<render::CameraRenderer> renderer_;
+  // this thread's renderer of the scene (not owned), bound to this world's model before each use
+  render::CameraRenderer* renderer_ = nullptr;
+  render::CameraRenderer* Renderer();
   mjData* belief_ = nullptr;  // the model posed as the robot believes
 };
 

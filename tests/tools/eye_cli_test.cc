@@ -90,6 +90,17 @@ TEST(EyeCliTest, SnapshotWritesOneDistinctOverviewPerCase) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + name + "_left.png")) << name;
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + name + "_right.png")) << name;
     EXPECT_THAT(index, HasSubstr("src=\"" + name + "_overview.png\""));
+    // the close-up shows the rock to a person: many times the overview's few rock pixels
+    const cv::Mat closeup = cv::imread(dir + "/" + name + "_closeup.png");
+    ASSERT_FALSE(closeup.empty()) << name;
+    EXPECT_THAT(index, HasSubstr("src=\"" + name + "_closeup.png\""));
+    const auto rock_pixels = [](const cv::Mat& bgr) {
+      cv::Mat mask;
+      cv::inRange(bgr, cv::Scalar(0, 0, 120), cv::Scalar(90, 120, 255), mask);  // the orange rock
+      return cv::countNonZero(mask);
+    };
+    EXPECT_GT(rock_pixels(closeup), 3 * rock_pixels(image))
+        << name << ": " << rock_pixels(closeup) << " rock pixels against " << rock_pixels(image);
     overviews.push_back(image);
   }
   for (size_t i = 0; i < overviews.size(); ++i) {

@@ -21,8 +21,13 @@ add_library(mend_experiment
   policy_run.cc
   recovery_json.cc
   report.cc
+  report_html.cc
+  report_json.cc
+  report_reader.cc
+  report_sections.cc
   servo_reader.cc
   statistics.cc
+  svg_axes.cc
   svg_chart.cc
   trace_json.cc
   trial_record.cc

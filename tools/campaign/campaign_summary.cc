@@ -32,7 +32,21 @@ std::vector<const json*> OfPolicy(const std::vector<json>& records, const std::s
   return out;
 }
 
+// Whether a record's first failure has a true cause only a person can clear: a rock not
+// GRASPABLE or not MOVABLE, or one the grip cannot hold (tools/campaign/true_causes.h).
+bool NeedsAPerson(const json& record) {
+  if (record["failures"].empty()) return false;
+  for (const json& cause : record["failures"][0]["true_causes"]) {
+    const std::string c = cause;
+    if (c.rfind("GRASPABLE@", 0) == 0 || c.rfind("MOVABLE@", 0) == 0 || c == "SLIDE-OUT@GRASP") {
+      return true;
+    }
+  }
+  return false;
+}
+
 json PolicySummary(const std::vector<const json*>& records) {
+  int recoverable = 0, recoverable_successes = 0;
   int successes = 0, human_aid = 0, false_success = 0, failed = 0;
   int diagnoses = 0, correct = 0, unknown_cause = 0, failures = 0, moa_runs = 0, moa_right = 0,
       moa_unscored = 0;
@@ -48,6 +62,10 @@ json PolicySummary(const std::vector<const json*>& records) {
     info += (*r)["info_actions"].get<double>();
     sim_time += (*r)["sim_time_s"].get<double>();
     failed += !(*r)["failures"].empty();
+    if (!NeedsAPerson(*r)) {
+      ++recoverable;
+      recoverable_successes += (*r)["success"].get<bool>();
+    }
     for (const json& f : (*r)["failures"]) {
       ++failures;
       if (f["diagnosis_correct"].is_boolean()) {
@@ -72,6 +90,9 @@ json PolicySummary(const std::vector<const json*>& records) {
           {"success_rate", Rate(successes, n)},
           {"success_ci", Ci(WilsonInterval(successes, n))},
           {"human_aid_rate", Rate(human_aid, n)},
+          {"trials_without_constraint", recoverable},
+          {"success_rate_without_constraint", Rate(recoverable_successes, recoverable)},
+          {"success_ci_without_constraint", Ci(WilsonInterval(recoverable_successes, recoverable))},
           {"false_success_rate", Rate(false_success, n)},
           {"false_successes", false_success},
           {"failed_trials", failed},
@@ -205,10 +226,14 @@ json Summarise(const CampaignConfig& config, const std::vector<json>& records) {
 }
 
 std::string SummaryTable(const json& summary) {
-  std::string text;
+  std::string text =
+      "success: ground truth over every trial; recoverable: over the trials whose first failure "
+      "only a person can clear (a rock not GRASPABLE, not MOVABLE or too slippery to hold) left "
+      "out\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-7s %7s %17s %9s %9s %10s %10s %8s %7s\n", "policy", "success",
-                "95% interval", "human-aid", "false-suc", "diagnosis", "moa", "actions", "vision");
+  std::snprintf(line, sizeof line, "%-7s %7s %17s %11s %9s %9s %10s %10s %8s %7s\n", "policy",
+                "success", "95% interval", "recoverable", "human-aid", "false-suc", "diagnosis",
+                "moa", "actions", "vision");
   text += line;
   const auto percent = [](const json& v) {
     char b[32];
@@ -218,9 +243,11 @@ std::string SummaryTable(const json& summary) {
   };
   for (const json& policy : summary["policies"]) {
     const json& p = summary["per_policy"][policy.get<std::string>()];
-    std::snprintf(line, sizeof line, "%-7s %7s  [%5.1f%%, %5.1f%%] %9s %9s %10s %10s %8.1f %7.1f\n",
+    std::snprintf(line, sizeof line,
+                  "%-7s %7s  [%5.1f%%, %5.1f%%] %11s %9s %9s %10s %10s %8.1f %7.1f\n",
                   policy.get<std::string>().c_str(), percent(p["success_rate"]).c_str(),
                   100 * p["success_ci"][0].get<double>(), 100 * p["success_ci"][1].get<double>(),
+                  percent(p["success_rate_without_constraint"]).c_str(),
                   percent(p["human_aid_rate"]).c_str(), percent(p["false_success_rate"]).c_str(),
                   percent(p["diagnosis_accuracy"]).c_str(), percent(p["moa_accuracy"]).c_str(),
                   p["mean_actions"].get<double>(), p["mean_vision_calls"].get<double>());

@@ -105,7 +105,14 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
   if ((at.action == "GRASP" || lifting) && 2 * kGripForce * friction < RockMass(sample) * 9.81) {
     causes.insert("SLIDE-OUT@GRASP");
   }
-  // Rule 6: the robot touching the boulder at the failure is a COLLISION of the failed action.
+  // Rule 6: the labeller (sim/truth/outcome_labeller.h) seeing the rock squeezed out of the
+  // closing hand to either side (Fig 5.9) at a GRASP failure is a SLIDE-OUT of GRASP.
+  if (const sim::TrueOutcome* truth = sim::FindTrueOutcome(run.true_outcomes, at.node)) {
+    if (at.action == "GRASP" && truth->label.outcome.rfind("SLIDE-OUT", 0) == 0) {
+      causes.insert("SLIDE-OUT@GRASP");
+    }
+  }
+  // Rule 7: the robot touching the boulder at the failure is a COLLISION of the failed action.
   if (TouchesObstacle(run, at.node)) causes.insert("COLLISION@" + at.action);
   return {causes.begin(), causes.end()};
 }

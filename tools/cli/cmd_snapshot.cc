@@ -11,6 +11,7 @@
 #include "render/stereo_capture.h"
 #include "sim/episodes/outcome_setup.h"
 #include "tools/campaign/data_dir.h"
+#include "tools/campaign/outcome_pictures.h"
 #include "tools/cli/global_options.h"
 
 namespace mend::tools {
@@ -57,6 +58,7 @@ int RunSnapshot(const GlobalOptions& global, const SnapshotOptions& options) {
   render::EnsureThreadGlContext();
   render::CameraRenderer renderer(world.model(), {.shadows = true, .multisamples = -1});
   const render::StereoRig rig{world.index().eye_left, world.index().eye_right, 320, 240};
+  campaign::OutcomeCamera closeups(world);  // the hand and rock from beside them
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>mend: outcome "
           "snapshots</title></head>\n<body>\n<h1>Outcome cases set up in physics</h1>\n";
@@ -69,14 +71,18 @@ int RunSnapshot(const GlobalOptions& global, const SnapshotOptions& options) {
         renderer.Render(world.data(), world.index().overview, options.width, options.height);
     const render::StereoPair pair =
         render::CaptureStereo(&renderer, world.data(), world.data(), rig);
+    const render::CameraImage closeup =
+        closeups.Take(&world, options.width, options.height).closeup;
     render::WritePngAtomic(dir / (name + "_overview.png"), overview);
+    render::WritePngAtomic(dir / (name + "_closeup.png"), closeup);
     render::WritePngAtomic(dir / (name + "_left.png"), pair.left);
     render::WritePngAtomic(dir / (name + "_right.png"), pair.right);
     std::cout << (setup.happened ? "  happened   " : "  NOT SEEN   ") << name << ": "
               << setup.evidence << "\n";
     failed += setup.happened ? 0 : 1;
     html << "<figure id=\"" << name << "\">\n<img src=\"" << name << "_overview.png\" alt=\""
-         << name << " overview\">\n<img src=\"" << name << "_left.png\" alt=\"" << name
+         << name << " overview\">\n<img src=\"" << name << "_closeup.png\" alt=\"" << name
+         << " close-up of the hand\">\n<img src=\"" << name << "_left.png\" alt=\"" << name
          << " left eye\">\n<img src=\"" << name << "_right.png\" alt=\"" << name
          << " right eye\">\n<figcaption><b>" << name
          << "</b>: " << HtmlEscape(sim::OutcomeCaption(outcome)) << ". "

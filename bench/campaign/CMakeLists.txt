@@ -1,0 +1,6 @@
+add_executable(bench_campaign campaign_bench.cc)
+target_link_libraries(bench_campaign PRIVATE mend_experiment benchmark::benchmark_main)
+target_compile_definitions(bench_campaign PRIVATE MEND_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_campaign_memory campaign_memory.cc)
+target_link_libraries(bench_campaign_memory PRIVATE mend_experiment)
+target_compile_definitions(bench_campaign_memory PRIVATE MEND_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
