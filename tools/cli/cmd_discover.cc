@@ -128,15 +128,9 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   }
   const std::filesystem::path dir = OutputDirOrThrow(options.out);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
-  core::Parsed<core::Knowledge> knowledge = core::LoadDefaultKnowledge(data_dir.string());
-  if (!knowledge.ok()) {
-    for (const core::Diagnostic& d : knowledge.diagnostics)
-      std::cerr << FormatDiagnostic(d) << "\n";
-    return kExitBadInput;
-  }
-  const std::optional<recovery::OutcomeModels> models =
-      campaign::LoadOutcomeModels(data_dir.string(), *knowledge.value);
-  if (!models) return kExitBadInput;
+  const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const core::Knowledge* knowledge = &shipped.knowledge;
+  const recovery::OutcomeModels* models = &shipped.models;
   const recovery::OutcomeModel* model = models->Find(action);
   if (model == nullptr) throw campaign::UsageError("no outcome model of " + action + " is shipped");
 
@@ -163,7 +157,7 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
             << " trials, seed " << options.seed << ", " << run.jobs << " worker thread(s)"
             << std::endl;
   const campaign::DiscoveryCampaign campaign =
-      campaign::RunDiscovery(run, *knowledge.value, *model);
+      campaign::RunDiscovery(run, *knowledge, *model);
   const campaign::DiscoveryTables tables = campaign::TabulateDiscovery(campaign.records, *model);
 
   campaign::DiscoveryReportInfo info{action,

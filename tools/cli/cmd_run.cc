@@ -58,6 +58,21 @@ std::optional<core::Knowledge> LoadKnowledge(const std::filesystem::path& data_d
   return std::move(*knowledge.value);
 }
 
+// What watches a run without changing it: the --trace printer and the --video recorder.
+struct Watchers {
+  explicit Watchers(const RunOptions& options) : printer(std::cout) {
+    if (options.trace) observers.push_back(&printer);
+    if (!options.video.empty()) {
+      video = std::make_unique<TrialVideo>(options.video);
+      hook = [this](sim::World& world) { video->OnStep(world); };
+    }
+  }
+  core::TracePrinter printer;
+  std::vector<core::ExecutiveObserver*> observers;
+  std::unique_ptr<TrialVideo> video;
+  sim::StepHook hook;
+};
+
 // `mend run --config FILE --trial K`: trial K of that campaign under --policy, with the
 // campaign's record (exactly the line results.jsonl holds for it) on stdout or in --json.
 int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& options) {
@@ -75,19 +90,11 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
   PolicyFromFlag(options.policy);
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
-  core::TracePrinter printer(std::cout);
-  std::vector<core::ExecutiveObserver*> observers;
-  if (options.trace) observers.push_back(&printer);
-  std::unique_ptr<TrialVideo> video;
-  sim::StepHook hook;
-  if (!options.video.empty()) {
-    video = std::make_unique<TrialVideo>(options.video);
-    hook = [&](sim::World& world) { video->OnStep(world); };
-  }
+  Watchers watch(options);
   const campaign::CampaignTrial trial =
       campaign::RunCampaignTrial(config, options.trial, options.policy, data_dir.string(),
-                                 shipped.knowledge, &shipped.models, observers, hook);
-  if (video) video->Finish();
+                                 shipped.knowledge, &shipped.models, watch.observers, watch.hook);
+  if (watch.video) watch.video->Finish();
   if (trial.run) std::cout << FormatPolicyRun(*trial.run);
   const std::string line = trial.record.dump() + "\n";
   if (options.json.empty()) {
@@ -96,7 +103,9 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
     campaign::WriteFileAtomically(options.json, line);
     std::cout << "wrote " << options.json << "\n";
   }
-  if (video) std::cout << "wrote " << options.video << " (" << video->frames() << " frames)\n";
+  if (watch.video) {
+    std::cout << "wrote " << options.video << " (" << watch.video->frames() << " frames)\n";
+  }
   return trial.record["success"].get<bool>() ? kExitOk : kExitNotAchieved;
 }
 
@@ -123,15 +132,7 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   config.arm_errors.servo_sigma = {0.0004, 0.0004, 0.0004, 0.001, 0.001, 0.001};
   config.arm_errors.pot_sigma = {0.0002, 0.0002, 0.0002, 0.0005, 0.0005, 0.0005, 0.0002, 0.0002};
 
-  core::TracePrinter printer(std::cout);
-  std::vector<core::ExecutiveObserver*> observers;
-  if (options.trace) observers.push_back(&printer);
-  std::unique_ptr<TrialVideo> video;
-  sim::StepHook hook;
-  if (!options.video.empty()) {
-    video = std::make_unique<TrialVideo>(options.video);
-    hook = [&](sim::World& world) { video->OnStep(world); };
-  }
+  Watchers watch(options);
   // the outcome models are checked against --kb, so only policies that use them load them
   std::optional<recovery::OutcomeModels> models;
   if (policy == recovery::Policy::kMoa || policy == recovery::Policy::kMend) {
@@ -142,9 +143,9 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   policy_options.fra.max_patches = options.budget;
   if (models) policy_options.outcome_models = &*models;
   const campaign::PolicyRun run =
-      campaign::RunWithPolicy(config, *knowledge, policy, policy_options, observers, hook);
+      campaign::RunWithPolicy(config, *knowledge, policy, policy_options, watch.observers, watch.hook);
   const sim::TrialResult& result = run.result;
-  if (video) video->Finish();
+  if (watch.video) watch.video->Finish();
   if (result.run.status == core::RunStatus::kBadInput) {
     for (const core::Diagnostic& d : result.run.diagnostics) {
       std::cerr << "mend run: error: " << d.message << "\n";
@@ -157,7 +158,9 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
                                   campaign::PolicyRunToJson(config, run).dump(2) + "\n");
     std::cout << "wrote " << options.json << "\n";
   }
-  if (video) std::cout << "wrote " << options.video << " (" << video->frames() << " frames)\n";
+  if (watch.video) {
+    std::cout << "wrote " << options.video << " (" << watch.video->frames() << " frames)\n";
+  }
   return result.run.status == core::RunStatus::kAchieved ? kExitOk : kExitNotAchieved;
 }
 

@@ -8,6 +8,7 @@
 #include "sim/episodes/scenarios.h"
 #include "tools/campaign/atomic_file.h"
 #include "tools/campaign/data_dir.h"
+#include "tools/cli/campaign_setup.h"
 #include "tools/cli/global_options.h"
 #include "tools/cli/policy_run_text.h"
 
@@ -38,15 +39,9 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   const std::string policy_name = options.policy.empty() ? scenario.policy : options.policy;
   const recovery::Policy policy = PolicyFromFlag(policy_name);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
-  core::Parsed<core::Knowledge> knowledge = core::LoadDefaultKnowledge(data_dir.string());
-  if (!knowledge.ok()) {
-    for (const core::Diagnostic& d : knowledge.diagnostics)
-      std::cerr << FormatDiagnostic(d) << "\n";
-    return kExitBadInput;
-  }
-  const std::optional<recovery::OutcomeModels> models =
-      campaign::LoadOutcomeModels(data_dir.string(), *knowledge.value);
-  if (!models) return kExitBadInput;
+  const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const core::Knowledge* knowledge = &shipped.knowledge;
+  const recovery::OutcomeModels* models = &shipped.models;
   const sim::TrialConfig config =
       sim::ScenarioTrial(scenario, options.seed, (data_dir / "mjcf").string());
   std::cout << "scenario " << scenario.name << " (thesis " << scenario.section << "), seed "
@@ -57,7 +52,7 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   policy_options.fra.max_patches = options.budget;
   policy_options.outcome_models = &*models;
   campaign::PolicyRun run =
-      campaign::RunWithPolicy(config, *knowledge.value, policy, policy_options, {});
+      campaign::RunWithPolicy(config, *knowledge, policy, policy_options, {});
   std::cout << FormatPolicyRun(run);
   if (!options.json.empty()) {
     nlohmann::json record = campaign::PolicyRunToJson(config, run);
