@@ -7,3 +7,4 @@ mend_add_test(tools_config_schema_test SOURCES config_schema_test.cc LIBS mend_e
 mend_add_test(tools_servo_reader_test SOURCES servo_reader_test.cc LIBS mend_experiment)
 mend_add_test(tools_canonical_toml_test SOURCES canonical_toml_test.cc LIBS mend_experiment)
 mend_add_test(tools_distribution_test SOURCES distribution_test.cc LIBS mend_experiment)
+mend_add_test(tools_svg_chart_test SOURCES svg_chart_test.cc LIBS mend_experiment)
