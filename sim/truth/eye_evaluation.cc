@@ -81,55 +81,67 @@ ErrorStats Summarise(const std::vector<double>& values) {
   return stats;
 }
 
-EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config) {
+PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int index) {
   const int body = RequireBody(world->model(), config.rock, world->path());
   const int geom = world->model()->body_geomadr[body];
   std::string object = config.rock;
   std::transform(object.begin(), object.end(), object.begin(), ::toupper);
+  const uint64_t trial_seed = TrialSeed(config.seed, static_cast<uint64_t>(index));
+  world->ResetToHome(0.1);
+  RockPose pose =
+      SampleVisibleRockPose(*world, body, StreamSeed(trial_seed, RandomStream::kEyePlacement));
+  PlaceRock(world, body, pose);
+  const CameraCalibrationError calibration(ScaledCalibrationError(config.calibration_sigma),
+                                           StreamSeed(trial_seed, RandomStream::kCamera));
+  ErrorSources no_arm_errors;
+  MujocoArm arm(world, &no_arm_errors);
+  MujocoEye eye(world, &arm, &calibration);
+
+  PlacementScore score;
+  score.truth = TrueBodyPosition(*world, body);
+  score.yaw = pose.yaw;
+  const core::LocateResult located = eye.Locate(object);
+  score.located = located.completion == core::Completion::kCompleted;
+  if (!score.located) {
+    score.detail = "LOCATE: " + located.detail;
+    return score;
+  }
+  score.locate_error = core::Norm(located.location - score.truth);
+  score.width_error = located.width - TrueExtent(*world, geom, located.grasp_direction);
+  score.height_error = located.height - TrueExtent(*world, geom, {0, 0, 1});
+  core::Vec3 relative{};
+  score.lrth = ApproachAndLocate(*world, &arm, &eye, object, located, config.approach_height,
+                                 &relative, &score.detail);
+  // the hand may have nudged the rock: score against where it is now
+  if (score.lrth) score.lrth_error = core::Norm(relative - TrueBodyPosition(*world, body));
+  return score;
+}
+
+EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements) {
   EyeEvalSummary summary;
   std::vector<double> locate, lrth, width, height;
-  for (int i = 0; i < config.placements; ++i) {
-    const uint64_t trial_seed = TrialSeed(config.seed, static_cast<uint64_t>(i));
-    world->ResetToHome(0.1);
-    RockPose pose =
-        SampleVisibleRockPose(*world, body, StreamSeed(trial_seed, RandomStream::kEyePlacement));
-    PlaceRock(world, body, pose);
-    const CameraCalibrationError calibration(ScaledCalibrationError(config.calibration_sigma),
-                                             StreamSeed(trial_seed, RandomStream::kCamera));
-    ErrorSources no_arm_errors;
-    MujocoArm arm(world, &no_arm_errors);
-    MujocoEye eye(world, &arm, &calibration);
-
-    PlacementScore score;
-    score.truth = TrueBodyPosition(*world, body);
-    score.yaw = pose.yaw;
-    const core::LocateResult located = eye.Locate(object);
-    score.located = located.completion == core::Completion::kCompleted;
+  for (const PlacementScore& score : placements) {
     if (score.located) {
-      score.locate_error = core::Norm(located.location - score.truth);
-      score.width_error = located.width - TrueExtent(*world, geom, located.grasp_direction);
-      score.height_error = located.height - TrueExtent(*world, geom, {0, 0, 1});
       locate.push_back(score.locate_error);
       width.push_back(std::abs(score.width_error));
       height.push_back(std::abs(score.height_error));
-      core::Vec3 relative{};
-      score.lrth = ApproachAndLocate(*world, &arm, &eye, object, located, config.approach_height,
-                                     &relative, &score.detail);
-      if (score.lrth) {
-        // the hand may have nudged the rock: score against where it is now
-        score.lrth_error = core::Norm(relative - TrueBodyPosition(*world, body));
-        lrth.push_back(score.lrth_error);
-      }
-    } else {
-      score.detail = "LOCATE: " + located.detail;
     }
-    summary.placements.push_back(score);
+    if (score.lrth) lrth.push_back(score.lrth_error);
   }
+  summary.placements = std::move(placements);
   summary.locate = Summarise(locate);
   summary.lrth = Summarise(lrth);
   summary.width = Summarise(width);
   summary.height = Summarise(height);
   return summary;
+}
+
+EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config) {
+  std::vector<PlacementScore> placements;
+  for (int i = 0; i < config.placements; ++i) {
+    placements.push_back(ScorePlacement(world, config, i));
+  }
+  return SummariseEyeEvaluation(std::move(placements));
 }
 
 }  // namespace mend::sim

@@ -42,6 +42,15 @@ struct EyeEvalSummary {
   ErrorStats locate, lrth, width, height;  // width and height: absolute errors
 };
 
+// Placement `index` of the program in `world` (a scene holding `config.rock`): a fresh home
+// pose, the rock at a random pose drawn from TrialSeed(config.seed, index), LOCATE, APPROACH and
+// LOCATE-RELATIVE-TO-HAND. A pure function of (scene, config, index), whatever `world` did
+// before.
+PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int index);
+
+// The statistics of `placements` (in placement order).
+EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements);
+
 // Runs the program in `world` (a scene holding `config.rock`): for each placement, a fresh
 // home pose, the rock at a random reachable pose in view of both cameras, a camera
 // calibration error drawn from the seed, LOCATE, APPROACH (the hand above the located rock)

@@ -48,10 +48,11 @@ TEST(EyeCliTest, EyeEvalRejectsBadInput) {
 TEST(EyeCliTest, EyeEvalWritesTheKeysAndIsDeterministic) {
   const std::string dir = TempDir("mend_eye_eval_");
   std::filesystem::create_directories(dir);
-  const std::string args = "eye-eval --placements 3 --seed 5 --json ";
-  auto a = RunMend(args + dir + "/a.json");
+  // one worker, then more workers than placements and cores: the same numbers
+  const std::string args = "eye-eval --placements 4 --seed 5 --json ";
+  auto a = RunMend(args + dir + "/a.json --jobs 1");
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  auto b = RunMend(args + dir + "/b.json");
+  auto b = RunMend(args + dir + "/b.json --jobs 5");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   const std::string json = ReadFile(dir + "/a.json");
   EXPECT_EQ(json, ReadFile(dir + "/b.json"));

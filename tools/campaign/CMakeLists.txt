@@ -12,6 +12,7 @@ add_library(mend_experiment
   config_schema.cc
   data_dir.cc
   discovery_report.cc
+  eye_campaign.cc
   distribution.cc
   indexed_runner.cc
   outcome_discovery.cc

@@ -8,6 +8,7 @@
 #include "render/image_io.h"
 #include "sim/truth/eye_evaluation.h"
 #include "tools/campaign/data_dir.h"
+#include "tools/campaign/eye_campaign.h"
 #include "tools/cli/global_options.h"
 
 namespace mend::tools {
@@ -20,6 +21,7 @@ struct EyeEvalOptions {
   double calibration_error = 0.01;
   double approach_height = 0.15;
   std::string json;
+  int jobs = 0;  // 0: the hardware threads
 };
 
 nlohmann::json StatsJson(const sim::ErrorStats& stats) {
@@ -60,13 +62,13 @@ void PrintRow(const char* what, const sim::ErrorStats& stats, int of) {
               stats.count, of, stats.mean_mm, stats.p95_mm, stats.max_mm);
 }
 
-sim::EyeEvalSummary Sweep(sim::World* world, const EyeEvalOptions& options, double sigma) {
+sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& options, double sigma) {
   sim::EyeEvalConfig config;
   config.placements = options.placements;
   config.seed = options.seed;
   config.calibration_sigma = sigma;
   config.approach_height = options.approach_height;
-  const sim::EyeEvalSummary summary = sim::RunEyeEvaluation(world, config);
+  const sim::EyeEvalSummary summary = campaign::RunEyeCampaign(scene, config, options.jobs);
   std::printf("calibration error sigma %.3f m / %.2f deg per axis:\n", sigma, sigma / 0.01);
   PrintRow("LOCATE position", summary.locate, options.placements);
   PrintRow("LOCATE-RELATIVE-TO-HAND", summary.lrth, options.placements);
@@ -78,13 +80,13 @@ sim::EyeEvalSummary Sweep(sim::World* world, const EyeEvalOptions& options, doub
 int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
   auto data_dir = campaign::FindDataDir(global.data_dir);
   auto scene = campaign::ResolveDataFile(data_dir, options.scene);
-  sim::World world(scene.string());
+  sim::World check(scene.string());  // a bad scene is bad input before anything is printed
   std::printf("mend eye-eval: %d placements, seed %llu\n", options.placements,
               static_cast<unsigned long long>(options.seed));
-  const sim::EyeEvalSummary ideal = Sweep(&world, options, 0.0);
+  const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, 0.0);
   const bool miscalibrated = options.calibration_error > 0;
   const sim::EyeEvalSummary biased =
-      miscalibrated ? Sweep(&world, options, options.calibration_error) : ideal;
+      miscalibrated ? Sweep(scene.string(), options, options.calibration_error) : ideal;
   const int n = options.placements;
   const bool locate_met = ideal.locate.count == n && ideal.locate.p95_mm <= 10.0;
   std::printf("target: LOCATE p95 <= 10 mm with no calibration error: %.1f mm, %s\n",
@@ -148,6 +150,11 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       ->check(CLI::Range(0.05, 0.4))
       ->capture_default_str();
   command->add_option("--json", options->json, "Also write the results to this JSON file");
+  command
+      ->add_option("--jobs", options->jobs,
+                   "Worker threads, each with its own World (default: the hardware threads; "
+                   "the numbers do not depend on it)")
+      ->check(CLI::Range(0, 100000));
   command->add_option("--scene", options->scene, "Scene file holding rock1")->capture_default_str();
   command->callback([=] { *exit_code = RunEyeEval(*global, *options); });
 }
