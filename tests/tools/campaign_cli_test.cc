@@ -218,14 +218,20 @@ TEST(CampaignShardTest, MergedShardsEqualTheUnshardedRun) {
   EXPECT_EQ(Read(merged / "config.toml"), Read(whole / "config.toml"));
 }
 
-// Starts a 6-trial campaign in the background; returns its pid.
+// Starts a 6-trial campaign in the background; returns the pid of mend itself (a subshell
+// waits for it and writes its exit status to LOG.rc). No pkill: a fresh Debian has no procps.
 int StartInBackground(const fs::path& dir, const fs::path& log) {
   const fs::path pid = dir.string() + ".pid";
   const std::string command = "('" MEND_BINARY "' campaign --config " + kSmoke +
                               " --trials 6 --jobs 2 --no-pictures --out " + dir.string() + " > " +
-                              log.string() + " 2>&1; echo $? > " + log.string() +
-                              ".rc) & echo $! > " + pid.string();
+                              log.string() + " 2>&1 & echo $! > " + pid.string() + ".tmp; mv " +
+                              pid.string() + ".tmp " + pid.string() + "; wait $!; echo $? > " +
+                              log.string() + ".rc) &";
   EXPECT_EQ(std::system(command.c_str()), 0);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(pid) && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   return std::stoi(Read(pid));
 }
 
@@ -245,11 +251,12 @@ TEST(CampaignResumeTest, KilledAndResumedEqualsUninterrupted) {
   ASSERT_EQ(SixTrials(whole).exit_code, 0);
   const int pid = StartInBackground(killed, killed.string() + ".log");
   WaitForLines(killed, 7);
-  // the shell's child is mend itself or a subshell running it: kill the whole group of both
-  std::system(("pkill -KILL -P " + std::to_string(pid) + "; kill -KILL " + std::to_string(pid) +
-               " 2>/dev/null")
-                  .c_str());
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGKILL);
+  // the subshell writes mend's exit status once it is gone
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(killed.string() + ".log.rc") && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   const size_t before = Lines(Read(killed / "results.jsonl")).size();
   EXPECT_LT(before, 36u) << "the campaign finished before it could be killed";
   // a kill in the middle of a line leaves it torn
@@ -265,7 +272,7 @@ TEST(CampaignResumeTest, SigintFinishesRunningTrialsAndExits130) {
   const fs::path log = dir.string() + ".log";
   const int pid = StartInBackground(dir, log);
   WaitForLines(dir, 3);
-  std::system(("pkill -INT -P " + std::to_string(pid)).c_str());
+  kill(pid, SIGINT);
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(log.string() + ".rc") && std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
