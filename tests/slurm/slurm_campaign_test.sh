@@ -147,6 +147,8 @@ write_slurm_conf() {
   # this machine's CPUs, sockets, cores, threads and memory, as slurmd sees them
   node=$(slurmd -C 2>/dev/null | sed -n 's/^NodeName=[^ ]* /NodeName=localhost /p' | head -n 1)
   [ -n "$node" ] || node="NodeName=localhost CPUs=$(nproc) RealMemory=1000"
+  # addresses, not names: a fresh Debian root may have no /etc/hosts to resolve "localhost"
+  node="$node NodeAddr=127.0.0.1 NodeHostname=localhost"
   for ((i = 0; i < 100; i++)); do
     port=$((20000 + RANDOM % 30000))
     port_free "$port" && port_free $((port + 1)) && break
@@ -156,7 +158,7 @@ write_slurm_conf() {
   printf '#!/bin/sh\nexit 0\n' > "$slurm_dir/mail" && chmod 755 "$slurm_dir/mail"
   cat > "$SLURM_CONF" <<EOF
 ClusterName=mendtest
-SlurmctldHost=localhost
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root
