@@ -13,6 +13,7 @@ add_library(mend_experiment
   data_dir.cc
   discovery_report.cc
   eye_campaign.cc
+  failure_tree_files.cc
   distribution.cc
   indexed_runner.cc
   outcome_discovery.cc

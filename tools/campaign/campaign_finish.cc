@@ -1,17 +1,15 @@
 #include "tools/campaign/campaign_finish.h"
 
-#include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <mutex>
 
-#include "recovery/failure_tree_dot.h"
 #include "render/image_io.h"
 #include "tools/campaign/atomic_file.h"
 #include "tools/campaign/campaign_files.h"
 #include "tools/campaign/campaign_summary.h"
 #include "tools/campaign/campaign_trial.h"
 #include "tools/campaign/data_dir.h"
+#include "tools/campaign/failure_tree_files.h"
 #include "tools/campaign/indexed_runner.h"
 #include "tools/campaign/outcome_pictures.h"
 #include "tools/campaign/report.h"
@@ -80,13 +78,7 @@ class SnapshotAtFailure : public core::ExecutiveObserver {
 void WriteTree(const PolicyRun& run, const Replay& replay, const std::string& dir) {
   for (const recovery::RecoveryEpisode& episode : run.episodes) {
     if (!episode.chosen || CauseKey(*episode.chosen) != replay.name) continue;
-    const std::string dot = dir + "/trees/" + replay.name + ".dot";
-    WriteFileAtomically(dot, recovery::FailureTreeToDot(episode.tree, &*episode.chosen));
-    if (std::system("command -v dot >/dev/null 2>&1") == 0) {
-      const std::string svg = dir + "/trees/" + replay.name + ".svg";
-      const std::string command = "dot -Tsvg '" + dot + "' -o '" + svg + ".tmp' 2>/dev/null";
-      if (std::system(command.c_str()) == 0) fs::rename(svg + ".tmp", svg);
-    }
+    WriteFailureTreeFiles(episode.tree, &*episode.chosen, dir + "/trees/" + replay.name + ".dot");
     return;
   }
 }
@@ -94,7 +86,6 @@ void WriteTree(const PolicyRun& run, const Replay& replay, const std::string& di
 void RunReplays(const CampaignConfig& config, const FinishOptions& options,
                 const core::Knowledge& knowledge, const recovery::OutcomeModels* models,
                 const std::vector<Replay>& replays) {
-  std::mutex mutex;
   json index = json::array();
   std::vector<json> entries(replays.size());
   RunIndexed(
@@ -114,7 +105,6 @@ void RunReplays(const CampaignConfig& config, const FinishOptions& options,
           const std::string base = options.dir + "/snapshots/" + replay.name;
           render::WritePngAtomic(base + "-overview.png", snapshot.pictures().overview);
           render::WritePngAtomic(base + "-closeup.png", snapshot.pictures().closeup);
-          std::lock_guard<std::mutex> lock(mutex);
           entries[i] = {
               {"outcome", replay.name}, {"trial", replay.trial}, {"policy", replay.policy}};
         }

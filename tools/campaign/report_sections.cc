@@ -9,6 +9,7 @@
 
 #include "tools/campaign/report_html.h"
 #include "tools/campaign/report_json.h"
+#include "tools/campaign/statistics.h"
 #include "tools/campaign/svg_chart.h"
 
 namespace mend::campaign {
@@ -16,13 +17,12 @@ namespace {
 
 using nlohmann::json;
 
-// Wilson 95% interval of k successes in n
+// Wilson 95% interval of k successes in n (tools/campaign/statistics.h)
 std::pair<double, double> Wilson(double k, double n) {
-  if (n <= 0) return {0, 1};
-  const double z = 1.959963984540054, p = k / n, z2n = z * z / n;
-  const double center = (p + z2n / 2) / (1 + z2n);
-  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4 * n)) / (1 + z2n);
-  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+  // a summary of odd shape is shown as far as it goes, never an error
+  if (!(n > 0) || !(k >= 0) || k > n || n > 2e9) return {0, 1};
+  const Interval ci = WilsonInterval(static_cast<int>(k), static_cast<int>(n));
+  return {ci.lo, ci.hi};
 }
 
 // one horizontal bar per policy of per_policy.<p>.<key>; whiskers from `ci_key` when given, or

@@ -66,8 +66,7 @@ int Merge(const std::filesystem::path& data_dir, const CampaignOptions& options)
   if (!config) throw UsageError(options.out + "/config.toml: does not parse");
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   const nlohmann::json summary = campaign::FinishCampaign(
-      *config,
-      {options.out, data_dir.string(), campaign::ClampJobs(options.jobs, 64), !options.no_pictures},
+      *config, {options.out, data_dir.string(), options.jobs, !options.no_pictures},
       shipped.knowledge, &shipped.models);
   PrintEnd(summary, options.out);
   return kExitOk;

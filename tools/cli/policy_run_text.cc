@@ -1,12 +1,7 @@
 #include "tools/cli/policy_run_text.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-
-#include "recovery/failure_tree_dot.h"
-#include "tools/campaign/atomic_file.h"
 #include "tools/campaign/data_dir.h"
+#include "tools/campaign/failure_tree_files.h"
 #include "tools/cli/recovery_text.h"
 #include "tools/cli/trace_text.h"
 
@@ -14,7 +9,6 @@ namespace mend::tools {
 
 using campaign::PolicyRun;
 using campaign::UsageError;
-using campaign::WriteFileAtomically;
 
 recovery::Policy PolicyFromFlag(const std::string& name) {
   if (auto policy = recovery::ParsePolicy(name)) return *policy;
@@ -59,20 +53,7 @@ std::vector<std::string> WriteFailureTreeDot(const PolicyRun& run, const std::st
     throw UsageError("--dot " + path + ": nothing failed, so there is no failure tree to draw");
   }
   const recovery::RecoveryEpisode& last = run.episodes.back();
-  WriteFileAtomically(path,
-                      recovery::FailureTreeToDot(last.tree, last.chosen ? &*last.chosen : nullptr));
-  std::vector<std::string> written{path};
-  if (std::system("command -v dot >/dev/null 2>&1") == 0) {
-    const std::string svg = std::filesystem::path(path).replace_extension(".svg").string();
-    const std::string temp = svg + ".tmp";
-    const std::string command = "dot -Tsvg '" + path + "' -o '" + temp + "' 2>/dev/null";
-    if (std::system(command.c_str()) == 0 && std::rename(temp.c_str(), svg.c_str()) == 0) {
-      written.push_back(svg);
-    } else {
-      std::remove(temp.c_str());
-    }
-  }
-  return written;
+  return campaign::WriteFailureTreeFiles(last.tree, last.chosen ? &*last.chosen : nullptr, path);
 }
 
 }  // namespace mend::tools
