@@ -14,6 +14,8 @@ set(MEND_GL_BACKEND "OSMESA" CACHE STRING "Off-screen GL backend: OSMESA or EGL 
 set_property(CACHE MEND_GL_BACKEND PROPERTY STRINGS OSMESA EGL)
 option(MEND_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MEND_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MEND_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; a build directory of its own)"
+       OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -22,6 +24,17 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 include(cmake/Dependencies.cmake)
+
+if(MEND_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "mend: MEND_FUZZ needs clang (CC=clang CXX=clang++), not "
+                        "${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # every library of this build is instrumented for the fuzzers and checked by ASan and UBSan
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # where the binary finds mjcf/ and core/knowledge/ when no flag or MEND_DATA_DIR says otherwise
 set(MEND_SOURCE_DATA_DIR "${CMAKE_SOURCE_DIR}")
@@ -39,6 +52,10 @@ if(MEND_BUILD_TESTS)
 endif()
 if(MEND_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MEND_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 install(DIRECTORY mjcf DESTINATION share/mend)

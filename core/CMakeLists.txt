@@ -1,9 +1,30 @@
-# mend_core: MEND's kernel. Links no MuJoCo, OpenCV or GL (design.md, section 1).
-add_library(mend_core
+# mend_knowledge: reading MEND's knowledge (knowledge base, plans) and what every input parser
+# shares (text files, numbers, diagnostics). No actions or executive: fuzz/ links it alone.
+add_library(mend_knowledge
   check.cc
   diagnostic.cc
   knowledge_loader.cc
+  number_text.cc
   suggest.cc
+  text_file.cc
+  kb/kb_parser.cc
+  kb/knowledge_base.cc
+  kb/proposition.cc
+  kb/sexpr.cc
+  kb/statement.cc
+  kb/symbol.cc
+  operative/completion.cc
+  plan/instantiate.cc
+  plan/plan.cc
+  plan/plan_lexer.cc
+  plan/plan_parser.cc
+  plan/plan_validator.cc
+)
+target_include_directories(mend_knowledge PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(mend_knowledge PUBLIC cxx_std_20)
+
+# mend_core: MEND's kernel. Links no MuJoCo, OpenCV or GL (design.md, section 1).
+add_library(mend_core
   actions/action_library.cc
   actions/action_routines.cc
   actions/approach.cc
@@ -31,21 +52,10 @@ add_library(mend_core
   exec/recovery_handler.cc
   exec/trace_event.cc
   exec/trace_printer.cc
-  kb/kb_parser.cc
-  kb/knowledge_base.cc
-  kb/proposition.cc
-  kb/sexpr.cc
-  kb/statement.cc
-  kb/symbol.cc
-  operative/completion.cc
-  plan/instantiate.cc
-  plan/plan.cc
-  plan/plan_lexer.cc
-  plan/plan_parser.cc
-  plan/plan_validator.cc
   trace/execution_trace.cc
   world/world_model.cc
 )
+target_link_libraries(mend_core PUBLIC mend_knowledge)
 target_include_directories(mend_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(mend_core PUBLIC cxx_std_20)
 

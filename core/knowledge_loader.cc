@@ -6,6 +6,7 @@
 #include "core/kb/kb_parser.h"
 #include "core/plan/plan_parser.h"
 #include "core/plan/plan_validator.h"
+#include "core/text_file.h"
 
 namespace mend::core {
 namespace {
@@ -85,32 +86,41 @@ void CrossCheck(const Knowledge& knowledge, bool have_plans, bool plans_complete
 
 }  // namespace
 
-Parsed<Knowledge> LoadKnowledgeFiles(const std::vector<std::string>& paths, bool require_kb) {
+Parsed<Knowledge> LoadKnowledgeTexts(const std::vector<SourceText>& files, bool require_kb,
+                                     const KnowledgeBase* reference) {
   Parsed<Knowledge> parsed;
   Knowledge knowledge;
   bool have_kb = false;
   bool kb_ok = true;
   bool have_plans = false;
   bool plans_ok = true;
-  for (const std::string& path : paths) {
-    if (EndsWith(path, ".kb")) {
+  for (const SourceText& file : files) {
+    if (EndsWith(file.path, ".kb")) {
       have_kb = true;
-      Parsed<KnowledgeBase> kb = LoadKnowledgeBaseFile(path);
+      Parsed<KnowledgeBase> kb = ParseKnowledgeBase(file.text, file.path);
       for (Diagnostic& d : kb.diagnostics) parsed.diagnostics.push_back(std::move(d));
       if (kb.ok()) MergeKb(*kb.value, &knowledge.kb, &parsed.diagnostics);
       kb_ok = kb_ok && kb.ok();
-    } else if (EndsWith(path, ".plan")) {
+    } else if (EndsWith(file.path, ".plan")) {
       have_plans = true;
-      PlanLibrary plans;
-      plans_ok = LoadPlanFile(path, &plans, &parsed.diagnostics) && plans_ok;
+      std::vector<Diagnostic> found;
+      const PlanLibrary plans = ParsePlansPartially(file.text, file.path, &found);
+      plans_ok = plans_ok && !HasErrors(found);
+      for (Diagnostic& d : found) parsed.diagnostics.push_back(std::move(d));
       MergePlans(plans, &knowledge.plans, &parsed.diagnostics);
     } else {
       parsed.diagnostics.push_back(
-          MakeError(SourceLocation{path, 0, 0},
+          MakeError(SourceLocation{file.path, 0, 0},
                     "unknown kind of file: knowledge files end in .kb, plans in .plan"));
     }
   }
-  if (!have_kb) {
+  if (!have_kb && reference != nullptr) {
+    // the plans against the reference's actions only: its plan steps are not this check's
+    for (const std::string& name : reference->ActionNames()) {
+      knowledge.kb.Add(*reference->FindAction(name));
+    }
+    CrossCheck(knowledge, have_plans, plans_ok, &parsed.diagnostics);
+  } else if (!have_kb) {
     Diagnostic d = MakeError(SourceLocation{"<files>", 0, 0},
                              "no knowledge file (.kb) given: plan steps cannot be checked "
                              "against actions");
@@ -120,6 +130,33 @@ Parsed<Knowledge> LoadKnowledgeFiles(const std::vector<std::string>& paths, bool
     CrossCheck(knowledge, have_plans, plans_ok, &parsed.diagnostics);
   }
   if (!HasErrors(parsed.diagnostics)) parsed.value = std::move(knowledge);
+  return parsed;
+}
+
+std::vector<SourceText> ReadKnowledgeFiles(const std::vector<std::string>& paths,
+                                           std::vector<Diagnostic>* diagnostics) {
+  std::vector<SourceText> files;
+  for (const std::string& path : paths) {
+    if (!EndsWith(path, ".kb") && !EndsWith(path, ".plan")) {
+      files.push_back(SourceText{path, ""});  // reported as of an unknown kind, not read
+      continue;
+    }
+    for (SourceText& file : ReadTextFiles({path}, kMaxKnowledgeFileBytes, diagnostics)) {
+      files.push_back(std::move(file));
+    }
+  }
+  return files;
+}
+
+Parsed<Knowledge> LoadKnowledgeFiles(const std::vector<std::string>& paths, bool require_kb) {
+  std::vector<Diagnostic> unread;
+  const std::vector<SourceText> files = ReadKnowledgeFiles(paths, &unread);
+  Parsed<Knowledge> parsed = LoadKnowledgeTexts(files, require_kb);
+  if (unread.empty()) return parsed;
+  unread.insert(unread.end(), std::make_move_iterator(parsed.diagnostics.begin()),
+                std::make_move_iterator(parsed.diagnostics.end()));
+  parsed.diagnostics = std::move(unread);
+  parsed.value.reset();
   return parsed;
 }
 

@@ -9,6 +9,7 @@
 #include "core/diagnostic.h"
 #include "core/kb/knowledge_base.h"
 #include "core/plan/plan.h"
+#include "core/text_file.h"
 
 namespace mend::core {
 
@@ -24,6 +25,18 @@ struct Knowledge {
 // without any .kb file is accepted (steps are then left unchecked, with a note). The
 // knowledge is returned only when no file has an error.
 Parsed<Knowledge> LoadKnowledgeFiles(const std::vector<std::string>& paths, bool require_kb = true);
+
+// Reads (ReadTextFile) each of `paths` that is a .kb or .plan file; the others come back with
+// no text, for LoadKnowledgeTexts to report as of an unknown kind. What cannot be read is
+// reported in `diagnostics` and left out.
+std::vector<SourceText> ReadKnowledgeFiles(const std::vector<std::string>& paths,
+                                           std::vector<Diagnostic>* diagnostics);
+
+// As LoadKnowledgeFiles, for files already read (ReadTextFile). When `reference` is given and
+// `files` hold no .kb file, plan steps are checked against its actions (its own steps are not
+// checked against the plans); the knowledge returned then holds its actions.
+Parsed<Knowledge> LoadKnowledgeTexts(const std::vector<SourceText>& files, bool require_kb,
+                                     const KnowledgeBase* reference = nullptr);
 
 // The shipped knowledge under `data_dir` (the repository root or the installed share/mend):
 // core/knowledge/actions.kb and core/knowledge/plans/*.plan, sorted.

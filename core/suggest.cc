@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/diagnostic.h"
+
 namespace mend::core {
 
 std::size_t EditDistance(std::string_view a, std::string_view b) {
@@ -31,6 +33,9 @@ std::optional<std::string> NearestName(std::string_view name,
   std::size_t best_distance = limit + 1;
   for (const std::string& candidate : candidates) {
     if (candidate == name) continue;
+    // the distance is at least the difference in length: skip what cannot win cheaply
+    const std::size_t longer = std::max(candidate.size(), name.size());
+    if (longer - std::min(candidate.size(), name.size()) >= best_distance) continue;
     const std::size_t distance = EditDistance(name, candidate);
     if (distance < best_distance) {
       best_distance = distance;
@@ -42,7 +47,7 @@ std::optional<std::string> NearestName(std::string_view name,
 
 std::string DidYouMean(std::string_view name, const std::vector<std::string>& candidates) {
   const std::optional<std::string> nearest = NearestName(name, candidates);
-  return nearest ? "; did you mean '" + *nearest + "'?" : std::string();
+  return nearest ? "; did you mean " + QuoteInput(*nearest) + "?" : std::string();
 }
 
 }  // namespace mend::core

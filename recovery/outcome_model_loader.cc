@@ -2,9 +2,9 @@
 // and checking the models against the knowledge base and plans.
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <tuple>
 
-#include "core/kb/kb_parser.h"
 #include "core/plan/plan_validator.h"
 #include "core/suggest.h"
 #include "recovery/outcome_model_parser.h"
@@ -83,17 +83,12 @@ std::vector<core::Diagnostic> CheckOutcomeModels(const OutcomeModels& models,
   return diagnostics;
 }
 
-core::Parsed<OutcomeModels> LoadOutcomeModelFiles(const std::vector<std::string>& paths,
+core::Parsed<OutcomeModels> LoadOutcomeModelTexts(const std::vector<core::SourceText>& files,
                                                   const core::Knowledge& knowledge) {
   core::Parsed<OutcomeModels> loaded;
   OutcomeModels all;
-  for (const std::string& path : paths) {
-    std::string text;
-    if (!core::ReadTextFile(path, &text)) {
-      loaded.diagnostics.push_back(core::MakeError(SourceLocation{path, 0, 0}, "cannot read file"));
-      continue;
-    }
-    core::Parsed<OutcomeModels> part = ParseOutcomeModels(text, path);
+  for (const core::SourceText& file : files) {
+    core::Parsed<OutcomeModels> part = ParseOutcomeModels(file.text, file.path);
     for (core::Diagnostic& d : part.diagnostics) loaded.diagnostics.push_back(std::move(d));
     if (!part.ok()) continue;
     for (OutcomeModel& model : part.value->models) {
@@ -110,6 +105,20 @@ core::Parsed<OutcomeModels> LoadOutcomeModelFiles(const std::vector<std::string>
     loaded.diagnostics.push_back(std::move(d));
   }
   if (!core::HasErrors(loaded.diagnostics)) loaded.value = std::move(all);
+  return loaded;
+}
+
+core::Parsed<OutcomeModels> LoadOutcomeModelFiles(const std::vector<std::string>& paths,
+                                                  const core::Knowledge& knowledge) {
+  std::vector<core::Diagnostic> unread;
+  const std::vector<core::SourceText> files =
+      core::ReadTextFiles(paths, core::kMaxKnowledgeFileBytes, &unread);
+  core::Parsed<OutcomeModels> loaded = LoadOutcomeModelTexts(files, knowledge);
+  if (unread.empty()) return loaded;
+  unread.insert(unread.end(), std::make_move_iterator(loaded.diagnostics.begin()),
+                std::make_move_iterator(loaded.diagnostics.end()));
+  loaded.diagnostics = std::move(unread);
+  loaded.value.reset();
   return loaded;
 }
 

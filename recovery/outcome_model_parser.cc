@@ -1,14 +1,16 @@
 #include "recovery/outcome_model_parser.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
-#include <tuple>
+#include <set>
+#include <string_view>
 
 #include "core/kb/sexpr.h"
 #include "core/kb/symbol.h"
+#include "core/number_text.h"
 #include "core/suggest.h"
+#include "core/text_file.h"
 
 namespace mend::recovery {
 namespace {
@@ -43,25 +45,24 @@ bool Contains(const std::vector<std::string>& names, std::string_view name) {
 // Reads one (OUTCOME-MODEL NAME clause...) form, reporting every error it has.
 class ModelReader {
  public:
-  ModelReader(const std::string& file, std::vector<core::Diagnostic>* diagnostics)
-      : file_(file), diagnostics_(diagnostics) {}
+  ModelReader(const std::string& file, core::DiagnosticSink* sink) : file_(file), sink_(sink) {}
 
   // The model, or nothing when the form has an error; `*named` is set when it had a name.
   std::optional<OutcomeModel> Read(const SExpr& form, bool* named) {
     *named = false;
-    const std::size_t before = diagnostics_->size();
+    const std::size_t before = sink_->errors();
     if (!ReadHead(form)) return std::nullopt;
     *named = true;
     std::map<std::string, std::vector<const SExpr*>> clauses;
     for (std::size_t i = 2; i < form.items.size(); ++i) {
       const SExpr& clause = form.items[i];
       if (!clause.is_list() || clause.items.empty() || !clause.items.front().is_atom()) {
-        Error(clause, "expected a clause such as (OUTCOMES O1 O2 ...), found '" +
-                          core::ToString(clause) + "'");
+        Error(clause,
+              "expected a clause such as (OUTCOMES O1 O2 ...), found " + core::QuoteForm(clause));
       } else if (!Contains(ClauseNames(), clause.items.front().atom)) {
         const std::string& head = clause.items.front().atom;
         Error(clause.items.front(),
-              "unknown clause '" + head + "'" + core::DidYouMean(head, ClauseNames()));
+              "unknown clause " + core::QuoteInput(head) + core::DidYouMean(head, ClauseNames()));
       } else {
         clauses[clause.items.front().atom].push_back(&clause);
       }
@@ -96,7 +97,7 @@ class ModelReader {
                                    "' has no RECOVERY (write (RECOVERY " + model_.outcomes[i] +
                                    " NULL-PLAN) for none)");
     }
-    if (diagnostics_->size() != before) return std::nullopt;
+    if (sink_->errors() != before) return std::nullopt;
     return model_;
   }
 
@@ -104,7 +105,7 @@ class ModelReader {
 
  private:
   void Error(const SourceLocation& at, std::string message) {
-    diagnostics_->push_back(core::MakeError(at, std::move(message)));
+    sink_->Error(at, std::move(message));
   }
   void Error(const SExpr& at, std::string message) {
     Error(core::LocationOf(at, file_), std::move(message));
@@ -118,8 +119,8 @@ class ModelReader {
     }
     const SExpr& head = form.items.front();
     if (head.atom != "OUTCOME-MODEL") {
-      Error(head,
-            shape + ", not '" + head.atom + "'" + core::DidYouMean(head.atom, {"OUTCOME-MODEL"}));
+      Error(head, shape + ", not " + core::QuoteInput(head.atom) +
+                      core::DidYouMean(head.atom, {"OUTCOME-MODEL"}));
       return false;
     }
     if (form.items.size() < 2) {
@@ -127,8 +128,8 @@ class ModelReader {
       return false;
     }
     if (!IsName(form.items[1])) {
-      Error(form.items[1], "expected a model name (an upper-case name), found '" +
-                               core::ToString(form.items[1]) + "'");
+      Error(form.items[1],
+            "expected a model name (an upper-case name), found " + core::QuoteForm(form.items[1]));
       return false;
     }
     model_.name = form.items[1].atom;
@@ -156,23 +157,24 @@ class ModelReader {
     }
     bool ok = true;
     if (!IsName(items[1])) {
-      Error(items[1], "expected an action name (an upper-case name), found '" +
-                          core::ToString(items[1]) + "'");
+      Error(items[1],
+            "expected an action name (an upper-case name), found " + core::QuoteForm(items[1]));
       ok = false;
     }
     model_.action = items[1].atom;
     model_.action_where = core::LocationOf(items[1], file_);
     if (!items[2].is_list()) {
-      Error(items[2], "expected a parenthesised parameter list such as (rock), found '" +
-                          items[2].atom + "'");
+      Error(items[2], "expected a parenthesised parameter list such as (rock), found " +
+                          core::QuoteInput(items[2].atom));
       return false;
     }
+    std::set<std::string_view> seen;  // not a scan per parameter: a list may be long
     for (const SExpr& param : items[2].items) {
       if (!param.is_atom() || core::ClassifySymbol(param.atom) != core::SymbolKind::kParameter) {
-        Error(param, "parameter '" + core::ToString(param) + "' must be a lower-case name");
+        Error(param, "parameter " + core::QuoteForm(param) + " must be a lower-case name");
         ok = false;
-      } else if (Contains(model_.params, param.atom)) {
-        Error(param, "parameter '" + param.atom + "' is declared twice");
+      } else if (!seen.insert(param.atom).second) {
+        Error(param, "parameter " + core::QuoteInput(param.atom) + " is declared twice");
         ok = false;
       } else {
         model_.params.push_back(param.atom);
@@ -190,14 +192,15 @@ class ModelReader {
       return false;
     }
     bool ok = true;
+    std::set<std::string> seen(names->begin(), names->end());
     for (std::size_t i = 1; i < clause.items.size(); ++i) {
       const SExpr& item = clause.items[i];
       if (!IsName(item)) {
-        Error(item, "expected " + std::string(what) + " (an upper-case name), found '" +
-                        core::ToString(item) + "'");
+        Error(item, "expected " + std::string(what) + " (an upper-case name), found " +
+                        core::QuoteForm(item));
         ok = false;
-      } else if (Contains(*names, item.atom)) {
-        Error(item, std::string(noun) + " '" + item.atom + "' is listed twice");
+      } else if (!seen.insert(item.atom).second) {
+        Error(item, std::string(noun) + " " + core::QuoteInput(item.atom) + " is listed twice");
         ok = false;
       } else {
         names->push_back(item.atom);
@@ -218,7 +221,7 @@ class ModelReader {
     }
     if (!IsName(items[1])) {
       Error(items[1],
-            "expected a test name (an upper-case name), found '" + core::ToString(items[1]) + "'");
+            "expected a test name (an upper-case name), found " + core::QuoteForm(items[1]));
       return;
     }
     OutcomeTest test;
@@ -227,13 +230,10 @@ class ModelReader {
     test.where = core::LocationOf(items[1], file_);
     if (acquire) ReadCost(items[2], &test.cost);
     for (std::size_t i = first_entry; i < items.size(); ++i) {
-      const std::string text = core::ToString(items[i]);
-      if (text == "1" || text == "-1" || text == "0") {
-        test.entries.push_back(std::stoi(text));
-      } else {
-        Error(items[i], "expected an entry 1, -1 or 0, found '" + text + "'");
-        test.entries.push_back(0);
-      }
+      const std::string& text = items[i].is_atom() ? items[i].atom : std::string();
+      const bool ok = text == "1" || text == "-1" || text == "0";
+      test.entries.push_back(text == "1" ? 1 : text == "-1" ? -1 : 0);
+      if (!ok) Error(items[i], "expected an entry 1, -1 or 0, found " + core::QuoteForm(items[i]));
     }
     const std::size_t wanted = model_.outcomes.size();
     if (outcomes_ok_ && test.entries.size() != wanted) {
@@ -253,30 +253,25 @@ class ModelReader {
   }
 
   void ReadCost(const SExpr& item, double* cost) {
-    double value = 0;
-    bool ok = item.is_atom() && !item.atom.empty();
-    if (ok) {
-      const char* end = item.atom.data() + item.atom.size();
-      const auto [stop, error] = std::from_chars(item.atom.data(), end, value);
-      ok = error == std::errc() && stop == end && std::isfinite(value) && value > 0;
-    }
-    if (!ok) {
-      Error(item, "expected a cost (a positive number), found '" + core::ToString(item) + "'");
+    const core::Converted<double> value =
+        item.is_atom() ? core::ToNumber(item.atom, 0, HUGE_VAL, /*open_lo=*/true)
+                       : core::Converted<double>{std::nullopt, "is a list"};
+    if (!value.ok()) {
+      Error(item, "expected a cost (a positive number), found " + core::QuoteForm(item));
       return;
     }
-    *cost = value;
+    *cost = *value.value;
   }
 
   // Reports `item` unless it names an outcome of the model.
   bool CheckOutcome(const SExpr& item) {
     if (!IsName(item)) {
-      Error(item,
-            "expected an outcome name (an upper-case name), found '" + core::ToString(item) + "'");
+      Error(item, "expected an outcome name (an upper-case name), found " + core::QuoteForm(item));
       return false;
     }
     if (model_.OutcomeIndex(item.atom) >= 0) return true;
     if (!model_.outcomes.empty()) {  // else: no OUTCOMES, reported once
-      Error(item, "'" + item.atom + "' is not an outcome of " + model_.name +
+      Error(item, core::QuoteInput(item.atom) + " is not an outcome of " + model_.name +
                       core::DidYouMean(item.atom, model_.outcomes));
     }
     return false;
@@ -293,14 +288,15 @@ class ModelReader {
     rule.where = core::LocationOf(items[1], file_);
     const int index = model_.TestIndex(rule.test);
     if (index >= 0 && model_.tests[index].kind == OutcomeTest::Kind::kFeedback) {
-      Error(items[1], "'" + rule.test + "' is a FEEDBACK test: ACQUIRE-WHEN names an ACQUIRE " +
+      Error(items[1], core::QuoteInput(rule.test) +
+                          " is a FEEDBACK test: ACQUIRE-WHEN names an ACQUIRE " +
                           "test (feedback is read without acting)");
     } else if (index < 0) {
       std::vector<std::string> acquired;
       for (const OutcomeTest& test : model_.tests) {
         if (test.kind == OutcomeTest::Kind::kAcquire) acquired.push_back(test.name);
       }
-      Error(items[1], "'" + rule.test + "' is not an ACQUIRE test of " + model_.name +
+      Error(items[1], core::QuoteInput(rule.test) + " is not an ACQUIRE test of " + model_.name +
                           core::DidYouMean(rule.test, acquired));
     }
     for (std::size_t i = 2; i < items.size(); ++i) {
@@ -330,8 +326,7 @@ class ModelReader {
     for (std::size_t i = 2; i < items.size(); ++i) {
       const SExpr& name = items[i];
       if (!IsName(name)) {
-        Error(name,
-              "expected a step (an action or plan name), found '" + core::ToString(name) + "'");
+        Error(name, "expected a step (an action or plan name), found " + core::QuoteForm(name));
         continue;
       }
       if (name.atom == core::kNullPlan) {
@@ -352,57 +347,55 @@ class ModelReader {
   // A step argument: one of the ACTION's parameters or FAILURE-HAND.
   bool CheckArgument(const std::string& step, const SExpr& arg) {
     if (!arg.is_atom()) {
-      Error(arg, "expected a symbol, found the list '" + core::ToString(arg) + "'");
+      Error(arg, "expected a symbol, found the list " + core::QuoteForm(arg));
       return false;
     }
     if (arg.atom == kFailureHand || Contains(model_.params, arg.atom)) return true;
     if (!action_ok_) return false;
     std::vector<std::string> allowed = model_.params;
     allowed.emplace_back(kFailureHand);
-    Error(arg, "argument '" + arg.atom + "' of " + step + " is neither a parameter of " +
-                   model_.action + " " + ParamText(model_.params) + " nor FAILURE-HAND" +
-                   core::DidYouMean(arg.atom, allowed));
+    Error(arg, "argument " + core::QuoteInput(arg.atom) + " of " + step +
+                   " is neither a parameter of " + model_.action + " " + ParamText(model_.params) +
+                   " nor FAILURE-HAND" + core::DidYouMean(arg.atom, allowed));
     return false;
   }
 
   const std::string& file_;
-  std::vector<core::Diagnostic>* diagnostics_;
+  core::DiagnosticSink* sink_;
   OutcomeModel model_;
   std::vector<SourceLocation> outcome_where_;
   bool action_ok_ = false;
   bool outcomes_ok_ = false;
 };
 
-void SortByLocation(std::vector<core::Diagnostic>* diagnostics) {
-  std::stable_sort(diagnostics->begin(), diagnostics->end(),
-                   [](const core::Diagnostic& a, const core::Diagnostic& b) {
-                     return std::tie(a.location.file, a.location.line, a.location.column) <
-                            std::tie(b.location.file, b.location.line, b.location.column);
-                   });
-}
-
 }  // namespace
 
 core::Parsed<OutcomeModels> ParseOutcomeModels(std::string_view text, const std::string& file) {
   core::Parsed<OutcomeModels> parsed;
+  core::DiagnosticSink sink(&parsed.diagnostics, file);
   OutcomeModels models;
   std::map<std::string, SourceLocation> names;
-  for (const SExpr& form : core::ReadSExprs(text, file, &parsed.diagnostics)) {
-    ModelReader reader(file, &parsed.diagnostics);
+  std::string storage;
+  std::vector<SExpr> forms;
+  if (core::CheckTextSize(text, core::kMaxKnowledgeFileBytes, file, &sink)) {
+    forms = core::ReadSExprs(core::PrepareText(text, &storage), file, &sink);
+  }
+  for (const SExpr& form : forms) {
+    if (sink.full()) break;
+    ModelReader reader(file, &sink);
     bool named = false;
     std::optional<OutcomeModel> model = reader.Read(form, &named);
     if (!named) continue;
     const auto [first, inserted] = names.try_emplace(reader.model().name, reader.model().where);
     if (!inserted) {
-      parsed.diagnostics.push_back(
-          core::MakeError(reader.model().where, "outcome model '" + reader.model().name +
-                                                    "' is defined twice; first defined at " +
-                                                    AtLine(first->second)));
+      sink.Error(reader.model().where, "outcome model " + core::QuoteInput(reader.model().name) +
+                                           " is defined twice; first defined at " +
+                                           AtLine(first->second));
     } else if (model) {
       models.models.push_back(std::move(*model));
     }
   }
-  SortByLocation(&parsed.diagnostics);
+  sink.Finish();
   if (!core::HasErrors(parsed.diagnostics)) parsed.value = std::move(models);
   return parsed;
 }

@@ -9,11 +9,13 @@
 
 #include "core/diagnostic.h"
 #include "core/knowledge_loader.h"
+#include "core/text_file.h"
 #include "recovery/outcome_model.h"
 
 namespace mend::recovery {
 
-// Parses the outcome-model file `text` (called `file` in diagnostics): forms
+// Parses the outcome-model file `text` (called `file` in diagnostics; at most
+// kMaxKnowledgeFileBytes, lists nested at most kMaxNestingDepth deep): forms
 // (OUTCOME-MODEL NAME clause...) with the clauses ACTION and OUTCOMES (once each), APPLIES-TO
 // (at most once), FEEDBACK, ACQUIRE, ACQUIRE-WHEN and RECOVERY (one per outcome), in any
 // order. Checks what the file can check alone: entries (one per outcome, each 1, -1 or 0),
@@ -31,6 +33,10 @@ std::vector<core::Diagnostic> CheckOutcomeModels(const OutcomeModels& models,
 // (a model defined in two files is an error at the second) and checks them against
 // `knowledge`. The models are returned only when there is no error at all.
 core::Parsed<OutcomeModels> LoadOutcomeModelFiles(const std::vector<std::string>& paths,
+                                                  const core::Knowledge& knowledge);
+
+// As LoadOutcomeModelFiles, for files already read (core::ReadTextFile).
+core::Parsed<OutcomeModels> LoadOutcomeModelTexts(const std::vector<core::SourceText>& files,
                                                   const core::Knowledge& knowledge);
 
 // The shipped outcome models under `data_dir` (the repository root or the installed

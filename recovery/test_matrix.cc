@@ -1,9 +1,11 @@
 #include "recovery/test_matrix.h"
 
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <utility>
+
+#include "core/number_text.h"
+#include "core/text_file.h"
 
 namespace mend::recovery {
 namespace {
@@ -61,12 +63,10 @@ std::vector<Row> SplitRows(std::string_view text) {
 }
 
 std::optional<double> ParsePositive(const std::string& text) {
-  double value = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  if (!std::isfinite(value) || value <= 0) return std::nullopt;
-  return value;
+  return core::ToNumber(text, 0, HUGE_VAL, /*open_lo=*/true).value;
 }
+
+using core::QuoteInput;
 
 // Parses line by line, stopping at the first error.
 class Parser {
@@ -92,8 +92,8 @@ class Parser {
 bool Parser::Fail(int line, int column, const std::string& message) {
   load_.line = line;
   load_.column = column;
-  load_.error =
-      file_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message;
+  load_.diagnostic = core::MakeError(core::SourceLocation{file_, line, column}, message);
+  load_.error = core::FormatDiagnostic(load_.diagnostic);
   return false;
 }
 
@@ -108,7 +108,7 @@ bool Parser::ParseHeader(const Row& row) {
     }
     if (cell.text.empty()) return Fail(row.line, cell.column, "empty outcome name");
     if (!names.insert(cell.text).second) {
-      return Fail(row.line, cell.column, "duplicate outcome '" + cell.text + "'");
+      return Fail(row.line, cell.column, "duplicate outcome " + QuoteInput(cell.text));
     }
     matrix_.outcomes.push_back(cell.text);
     outcome_cells_.push_back(static_cast<int>(i));
@@ -124,7 +124,7 @@ bool Parser::ParseTestRow(const Row& row) {
   const Cell& name = row.cells[0];
   if (name.text.empty()) return Fail(row.line, name.column, "empty test name");
   if (!test_names_.insert(name.text).second) {
-    return Fail(row.line, name.column, "duplicate test '" + name.text + "'");
+    return Fail(row.line, name.column, "duplicate test " + QuoteInput(name.text));
   }
   std::vector<int> entries;
   for (int index : outcome_cells_) {
@@ -137,7 +137,8 @@ bool Parser::ParseTestRow(const Row& row) {
       entries.push_back(0);
     } else {
       return Fail(row.line, cell.column,
-                  "entry '" + cell.text + "' for test '" + name.text + "' is not 1, -1 or 0");
+                  "entry " + QuoteInput(cell.text) + " for test " + QuoteInput(name.text) +
+                      " is not 1, -1 or 0");
     }
   }
   double cost = 1;
@@ -146,7 +147,8 @@ bool Parser::ParseTestRow(const Row& row) {
     auto value = ParsePositive(cell.text);
     if (!value) {
       return Fail(row.line, cell.column,
-                  "cost '" + cell.text + "' of test '" + name.text + "' is not a positive number");
+                  "cost " + QuoteInput(cell.text) + " of test " + QuoteInput(name.text) +
+                      " is not a positive number");
     }
     cost = *value;
   }
@@ -162,7 +164,8 @@ bool Parser::ParsePriorRow(const Row& row) {
     const Cell& cell = row.cells[index];
     auto value = ParsePositive(cell.text);
     if (!value) {
-      return Fail(row.line, cell.column, "prior '" + cell.text + "' is not a positive number");
+      return Fail(row.line, cell.column,
+                  "prior " + QuoteInput(cell.text) + " is not a positive number");
     }
     matrix_.priors.push_back(*value);
   }
@@ -173,8 +176,13 @@ bool Parser::ParsePriorRow(const Row& row) {
   return true;
 }
 
-TestMatrixLoad Parser::Parse(std::string_view text) {
-  std::vector<Row> rows = SplitRows(text);
+TestMatrixLoad Parser::Parse(std::string_view raw) {
+  if (raw.size() > core::kMaxTableFileBytes) {
+    Fail(1, 1, "the file is larger than the limit of " + core::ByteCount(core::kMaxTableFileBytes));
+    return std::move(load_);
+  }
+  std::string storage;
+  std::vector<Row> rows = SplitRows(core::PrepareText(raw, &storage));
   if (rows.empty()) {
     Fail(1, 1, "no header row (outcome names)");
     return std::move(load_);
@@ -213,6 +221,15 @@ TestMatrix WithObjective(const TestMatrix& matrix, bool use_costs, bool use_prio
 
 TestMatrixLoad ParseTestMatrix(std::string_view text, const std::string& file) {
   return Parser(file).Parse(text);
+}
+
+TestMatrixLoad LoadTestMatrixFile(const std::string& path) {
+  core::Parsed<std::string> text = core::ReadTextFile(path, core::kMaxTableFileBytes);
+  if (text.ok()) return ParseTestMatrix(*text.value, path);
+  TestMatrixLoad load;
+  load.diagnostic = text.diagnostics.front();
+  load.error = core::FormatDiagnostic(load.diagnostic);
+  return load;
 }
 
 }  // namespace mend::recovery

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/diagnostic.h"
+
 namespace mend::recovery {
 
 //---------------------------------------------------------------------------------------------
@@ -35,7 +37,8 @@ TestMatrix WithObjective(const TestMatrix& matrix, bool use_costs, bool use_prio
 // Value or error: a matrix, or the first error with its 1-based line and column.
 struct TestMatrixLoad {
   std::optional<TestMatrix> matrix;
-  std::string error;  // "FILE:LINE:COL: error: MESSAGE" when `matrix` is empty
+  core::Diagnostic diagnostic;  // the error when `matrix` is empty
+  std::string error;            // FormatDiagnostic(diagnostic): "FILE:LINE:COL: error: MESSAGE"
   int line = 0;
   int column = 0;
 };
@@ -45,8 +48,12 @@ struct TestMatrixLoad {
 // per outcome (1, -1 or 0) and its cost (a positive number) in the cost column. An optional
 // row named `prior` gives positive outcome priors (its cost cell empty). Cells are trimmed;
 // blank lines and lines starting with '#' are skipped; quoting is not supported. Reports
-// ragged rows, bad entries, bad numbers, duplicate and empty names.
+// ragged rows, bad entries, bad numbers, duplicate and empty names. CR, CRLF and a byte-order
+// mark are read as text files are (core/text_file.h); at most kMaxTableFileBytes.
 TestMatrixLoad ParseTestMatrix(std::string_view text, const std::string& file);
+
+// Reads (core::ReadTextFile) and parses the test matrix at `path`.
+TestMatrixLoad LoadTestMatrixFile(const std::string& path);
 
 }  // namespace mend::recovery
 

@@ -92,6 +92,7 @@ CameraImage ConvertPixels(const mjModel* m, int width, int height,
   for (int row = 0; row < height; ++row) {
     const int from = height - 1 - row;
     std::copy_n(rgb.begin() + from * width * 3, width * 3, image.rgb.begin() + row * width * 3);
+    if (depth.empty()) continue;
     for (int col = 0; col < width; ++col) {
       const double d = depth[from * width + col];
       image.depth[row * width + col] =
@@ -101,10 +102,23 @@ CameraImage ConvertPixels(const mjModel* m, int width, int height,
   return image;
 }
 
+// Removes from `scene` the geoms of the bodies `hidden` marks.
+void HideBodies(const mjModel* m, const std::vector<bool>& hidden, mjvScene* scene) {
+  int kept = 0;
+  for (int i = 0; i < scene->ngeom; ++i) {
+    const mjvGeom& geom = scene->geoms[i];
+    const bool model_geom = geom.objtype == mjOBJ_GEOM && geom.objid >= 0 && geom.objid < m->ngeom;
+    const int body = model_geom ? m->geom_bodyid[geom.objid] : -1;
+    if (body >= 0 && body < static_cast<int>(hidden.size()) && hidden[body]) continue;
+    scene->geoms[kept++] = geom;
+  }
+  scene->ngeom = kept;
+}
+
 }  // namespace
 
 CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int height,
-                                   const CameraPose* pose) {
+                                   const CameraPose* pose, const FrameOptions& frame) {
   if (width > impl_->context.offWidth || height > impl_->context.offHeight) {
     throw RenderError("image " + std::to_string(width) + "x" + std::to_string(height) +
                       " exceeds the off-screen buffer " + std::to_string(impl_->context.offWidth) +
@@ -126,14 +140,15 @@ CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int heig
     std::copy_n(saved.position.begin(), 3, data->cam_xpos + 3 * camera);
     std::copy_n(saved.xmat.begin(), 9, data->cam_xmat + 9 * camera);
   }
+  if (!frame.hidden_bodies.empty()) HideBodies(m, frame.hidden_bodies, &impl_->scene);
   mjrRect viewport{0, 0, width, height};
   // several renderers share a thread's GL context (one per scene): bind this one's buffer
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   mjr_render(viewport, &impl_->scene, &impl_->context);
 
   std::vector<unsigned char> rgb(width * height * 3);
-  std::vector<float> depth(width * height);
-  mjr_readPixels(rgb.data(), depth.data(), viewport, &impl_->context);
+  std::vector<float> depth(frame.depth ? width * height : 0);
+  mjr_readPixels(rgb.data(), frame.depth ? depth.data() : nullptr, viewport, &impl_->context);
   return ConvertPixels(m, width, height, rgb, depth);
 }
 

@@ -18,7 +18,16 @@ struct CameraImage {
   int width = 0;
   int height = 0;
   std::vector<unsigned char> rgb;  // width * height * 3, row 0 at the top
-  std::vector<float> depth;        // metres along the optical axis, row 0 at the top
+  std::vector<float> depth;        // metres along the optical axis, row 0 at the top; empty
+                                   // when the frame was rendered without it
+};
+
+// What one render draws and reads back.
+struct FrameOptions {
+  bool depth = true;  // read the depth buffer back (an RGB camera has none: the EYE's pair)
+  // by body id: true for a body whose geoms are left out (a belief render shows only what
+  // MEND knows); empty: every body is drawn
+  std::vector<bool> hidden_bodies;
 };
 
 // How images are rendered. Both settings cost speed; anti-aliasing also blurs depth at
@@ -41,10 +50,10 @@ class CameraRenderer {
 
   // Renders camera `camera` (id) of the current state of `data` at width x height. With
   // `pose`, the camera is placed there instead of where the model puts it (a camera whose
-  // true pose differs from its calibration). Throws RenderError if the size exceeds the
-  // off-screen buffer.
+  // true pose differs from its calibration). `frame` says what is drawn and read back.
+  // Throws RenderError if the size exceeds the off-screen buffer.
   CameraImage Render(mjData* data, int camera, int width, int height,
-                     const CameraPose* pose = nullptr);
+                     const CameraPose* pose = nullptr, const FrameOptions& frame = {});
 
   // Renders `model` from now on instead of the one it was made for: a copy of the same scene
   // whose sizes, poses or masses differ (the GL context holds only meshes, textures, skins

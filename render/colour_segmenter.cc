@@ -20,10 +20,15 @@ ColourClass SaturatedColourClass(const std::array<double, 3>& rgb) {
 }
 
 cv::Mat SegmentColour(const CameraImage& image, const ColourClass& colour, const cv::Rect* region) {
-  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<unsigned char*>(image.rgb.data()));
-  cv::Rect area(0, 0, image.width, image.height);
+  const cv::Mat rgb(image.height, image.width, CV_8UC3,
+                    const_cast<unsigned char*>(image.rgb.data()));
+  return SegmentColour(rgb, colour, region);
+}
+
+cv::Mat SegmentColour(const cv::Mat& rgb, const ColourClass& colour, const cv::Rect* region) {
+  cv::Rect area(0, 0, rgb.cols, rgb.rows);
   if (region != nullptr) area &= *region;
-  cv::Mat mask = cv::Mat::zeros(image.height, image.width, CV_8U);
+  cv::Mat mask = cv::Mat::zeros(rgb.rows, rgb.cols, CV_8U);
   if (area.empty()) return mask;
   cv::Mat hsv;
   cv::cvtColor(rgb(area), hsv, cv::COLOR_RGB2HSV);
@@ -63,19 +68,6 @@ std::optional<Blob> LargestBlob(const cv::Mat& mask, int min_area) {
   blob.touches_border = blob.box.x == 0 || blob.box.y == 0 || blob.box.br().x >= mask.cols ||
                         blob.box.br().y >= mask.rows;
   return blob;
-}
-
-std::vector<core::Vec3> MaskPoints(const CameraImage& image, const PinholeCamera& camera,
-                                   const cv::Mat& mask) {
-  std::vector<core::Vec3> points;
-  for (int row = 0; row < mask.rows; ++row) {
-    const unsigned char* line = mask.ptr<unsigned char>(row);
-    for (int col = 0; col < mask.cols; ++col) {
-      if (line[col] == 0) continue;
-      points.push_back(BackProject(camera, col, row, image.depth[row * image.width + col]));
-    }
-  }
-  return points;
 }
 
 }  // namespace mend::render

@@ -5,16 +5,18 @@
 
 #include <opencv2/core.hpp>
 #include <optional>
-#include <vector>
 
-#include "core/operative/vec3.h"
-#include "render/camera_model.h"
 #include "render/camera_renderer.h"
 #include "render/colour_class.h"
 
 namespace mend::render {
 
-// 255 where the pixel is of `colour`, 0 elsewhere; only inside `region` when given.
+// 255 where the pixel of `rgb` (CV_8UC3) is of `colour`, 0 elsewhere; only inside `region`
+// when given.
+cv::Mat SegmentColour(const cv::Mat& rgb, const ColourClass& colour,
+                      const cv::Rect* region = nullptr);
+
+// The same on a rendered image.
 cv::Mat SegmentColour(const CameraImage& image, const ColourClass& colour,
                       const cv::Rect* region = nullptr);
 
@@ -28,10 +30,6 @@ struct Blob {
 
 // The largest 8-connected blob of `mask` with at least `min_area` pixels.
 std::optional<Blob> LargestBlob(const cv::Mat& mask, int min_area);
-
-// The world points (through `camera`, the believed calibration) of the pixels of `mask`.
-std::vector<core::Vec3> MaskPoints(const CameraImage& image, const PinholeCamera& camera,
-                                   const cv::Mat& mask);
 
 }  // namespace mend::render
 

@@ -1,5 +1,6 @@
-// Stereo capture: RGB and metric depth from both head cameras, with the calibration the EYE
-// believes (intrinsics from the model, extrinsics from the nominal head pose).
+// Stereo capture: RGB (and, for MEND's own predictions, metric depth) from both head cameras, with
+// the calibration the EYE believes (intrinsics from the model, extrinsics from the nominal head
+// pose).
 #ifndef MEND_RENDER_STEREO_CAPTURE_H_
 #define MEND_RENDER_STEREO_CAPTURE_H_
 
@@ -30,10 +31,12 @@ struct StereoPair {
 // Renders both cameras of `rig` in the state of `scene`. The calibration comes from the
 // model and `calibration` (mjData posed as the EYE believes: after mj_kinematics, head at
 // its commanded angles). With `true_poses`, the images are rendered from those camera poses
-// instead (left, right): the physical cameras are not where the calibration says.
+// instead (left, right): the physical cameras are not where the calibration says. `frame`
+// says what both renders draw and read back (the depth, the bodies left out).
 StereoPair CaptureStereo(CameraRenderer* renderer, mjData* scene, const mjData* calibration,
                          const StereoRig& rig,
-                         const std::array<CameraPose, 2>* true_poses = nullptr);
+                         const std::array<CameraPose, 2>* true_poses = nullptr,
+                         const FrameOptions& frame = {});
 
 }  // namespace mend::render
 

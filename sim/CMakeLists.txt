@@ -20,6 +20,7 @@ add_library(mend_sim
   errors/random_stream.cc
   errors/rock_placement.cc
   errors/rock_variation.cc
+  errors/station_survey.cc
   truth/eye_evaluation.cc
   truth/ground_truth.cc
   truth/outcome_labeller.cc

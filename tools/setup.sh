@@ -6,12 +6,14 @@
 #   tools/setup.sh --gl egl        build with the EGL (surfaceless) off-screen backend
 #   tools/setup.sh --no-install    only configure and build
 #   tools/setup.sh --build-dir B   build somewhere else
+#   tools/setup.sh --fuzz          also build the libFuzzer targets (clang) into build-fuzz/
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build"
 gl=OSMESA
 install=1
+fuzz=0
 jobs=$(nproc 2>/dev/null || echo 2)
 
 die() { echo "setup.sh: error: $*" >&2; exit 1; }
@@ -20,9 +22,10 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --gl) [ $# -ge 2 ] || die "--gl needs osmesa or egl"; gl=$(echo "$2" | tr a-z A-Z); shift 2 ;;
     --no-install) install=0; shift ;;
+    --fuzz) fuzz=1; shift ;;
     --build-dir) [ $# -ge 2 ] || die "--build-dir needs a directory"; build_dir=$2; shift 2 ;;
     --jobs) [ $# -ge 2 ] || die "--jobs needs a number"; jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
 done
@@ -36,6 +39,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz chromium slurm-wlm munge
+  clang libclang-rt-14-dev
 )
 
 if [ "$install" = 1 ]; then
@@ -77,3 +81,14 @@ cmake -S "$here" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
 echo "setup.sh: building with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs" || die "the build failed (see above)"
 echo "setup.sh: done; the mend binary is $build_dir/tools/mend"
+
+if [ "$fuzz" = 1 ]; then
+  command -v clang++ >/dev/null || die "clang++ not found (install the 'clang' package)"
+  fuzz_dir="$here/build-fuzz"
+  echo "setup.sh: configuring $fuzz_dir (clang, libFuzzer with ASan and UBSan)"
+  CC=clang CXX=clang++ cmake -S "$here" -B "$fuzz_dir" "${generator[@]}" \
+    -DCMAKE_BUILD_TYPE=Release -DMEND_FUZZ=ON -DMEND_BUILD_TESTS=OFF -DMEND_BUILD_BENCH=OFF \
+    >/dev/null || die "CMake configuration of the fuzz build failed (see above)"
+  cmake --build "$fuzz_dir" --target mend_fuzzers -j "$jobs" || die "the fuzz build failed"
+  echo "setup.sh: fuzz targets in $fuzz_dir/fuzz (ctest --test-dir $fuzz_dir -L fuzz)"
+fi

@@ -9,7 +9,7 @@ ActionLibrary ActionLibrary::Jpl(const ActionTuning& tuning) {
   for (auto make : {MakeLocate, MakeLocateRelativeToHand, MakeMoveHandTo, MakeMoveObjectTo,
                     MakeApproach, MakeMoveHandToGrasp, MakeTransport, MakeLift, MakeCloseUntilTouch,
                     MakeGrasp, MakeOpen, MakeLetgo, MakeSearchLeft, MakeSearchRight,
-                    MakeMoveHandToGraspPerpendicular}) {
+                    MakeMoveHandToGraspPerpendicular, MakeMoveHandToGraspOtherPerpendicular}) {
     library.Add(make(tuning));
   }
   return library;

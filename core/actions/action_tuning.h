@@ -43,9 +43,20 @@ struct ActionTuning {
   // MOVE-HAND-TO-GRASP computes from belief (m). A hand that bumped onto the rock stops about
   // half the rock's height plus the fingertip length above that frame.
   double near_destination_tolerance = 0.07;
+  // NEAR-DESTINATION's orientation part: the approach vector (where the fingers point) within
+  // this of the planned one (rad). A hand that ran into something on the way is knocked
+  // askew; a servo error of the hand roll turns it about the approach vector and keeps it.
+  double near_destination_tilt_tolerance = 0.35;
   // PESV: the position error (hand minus planned) projected on the sliding vector exceeds
   // this (m).
   double pesv_tolerance = 0.01;
+  // PESV's orientation part (the thesis's "position and orientation of the hand"): the angle
+  // of the rotation from the planned frame to the hand's exceeds this (rad). Turned by 0.1 rad,
+  // the pads of the open hand (6.5 cm either side of the grasp centre) move 6.5 mm, within
+  // pesv_tolerance; one finger bumping onto a rock tilts the hand by up to 0.05 rad
+  // (`mend scenario` moa-left-touch, moa-right-touch, information, seeds 1-20), which is no
+  // servo error.
+  double pesv_orientation_tolerance = 0.1;
   // NOT-GRASPABLE is unlikely when the EYE's width estimate is at least this much narrower than
   // the open hand (m).
   double graspable_margin = 0.01;

@@ -1,5 +1,6 @@
 #include "core/actions/fra_tests.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -47,13 +48,51 @@ double PositionErrorAlongSliding(const ArmFeedback& feedback) {
   return Dot(feedback.hand.position - feedback.planned.position, feedback.planned.sliding);
 }
 
-bool Pesv(const ArmFeedback& feedback, const ActionTuning& tuning) {
-  return std::fabs(PositionErrorAlongSliding(feedback)) > tuning.pesv_tolerance;
+namespace {
+
+Vec3 Unit(const Vec3& v) {
+  const double norm = Norm(v);
+  return norm < 1e-12 ? v : (1.0 / norm) * v;
 }
 
-bool NearDestination(const ArmFeedback& feedback, const Vec3& destination,
+double AngleFromCosine(double cosine) {
+  return std::acos(std::clamp(cosine, -1.0, 1.0));
+}
+
+}  // namespace
+
+double FrameAngle(const HandFrame& from, const HandFrame& to) {
+  const Vec3 a1 = Unit(from.approach), a2 = Unit(to.approach);
+  // tolerate sliding vectors not quite orthogonal to the approach vectors
+  const Vec3 s1 = Unit(from.sliding - Dot(from.sliding, a1) * a1);
+  const Vec3 s2 = Unit(to.sliding - Dot(to.sliding, a2) * a2);
+  const double trace = Dot(a1, a2) + Dot(s1, s2) + Dot(Cross(a1, s1), Cross(a2, s2));
+  return AngleFromCosine((trace - 1.0) / 2.0);
+}
+
+double ApproachTilt(const HandFrame& from, const HandFrame& to) {
+  return AngleFromCosine(Dot(Unit(from.approach), Unit(to.approach)));
+}
+
+double OrientationError(const ArmFeedback& feedback) {
+  return FrameAngle(feedback.planned, feedback.hand);
+}
+
+bool Pesv(const ArmFeedback& feedback, const ActionTuning& tuning) {
+  return std::fabs(PositionErrorAlongSliding(feedback)) > tuning.pesv_tolerance ||
+         OrientationError(feedback) > tuning.pesv_orientation_tolerance;
+}
+
+std::string DescribePesv(const ArmFeedback& feedback) {
+  return "position error along the sliding vector " +
+         Millimetres(PositionErrorAlongSliding(feedback)) + ", orientation error " +
+         Radians(OrientationError(feedback));
+}
+
+bool NearDestination(const ArmFeedback& feedback, const HandFrame& destination,
                      const ActionTuning& tuning) {
-  return Norm(feedback.hand.position - destination) <= tuning.near_destination_tolerance;
+  return Norm(feedback.hand.position - destination.position) <= tuning.near_destination_tolerance &&
+         ApproachTilt(destination, feedback.hand) <= tuning.near_destination_tilt_tolerance;
 }
 
 bool TouchFelt(const ArmFeedback& feedback, const ActionTuning& tuning) {
@@ -76,6 +115,12 @@ bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning) {
 std::string Millimetres(double metres) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.1f mm", metres * 1000.0);
+  return buffer;
+}
+
+std::string Radians(double radians) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f rad", radians);
   return buffer;
 }
 

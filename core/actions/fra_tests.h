@@ -9,6 +9,7 @@
 
 #include "core/actions/action_routines.h"
 #include "core/actions/action_tuning.h"
+#include "core/operative/hand_frame.h"
 #include "core/operative/vec3.h"
 
 namespace mend::core {
@@ -45,11 +46,31 @@ bool Saturated(const PrimitiveReply& reply);
 // planned sliding vector (m).
 double PositionErrorAlongSliding(const ArmFeedback& feedback);
 
-// PESV: |PositionErrorAlongSliding| > tuning.pesv_tolerance.
+// The angle of the rotation that takes frame `from` to frame `to` (rad, 0 to pi), from the
+// approach and sliding vectors and their cross product.
+double FrameAngle(const HandFrame& from, const HandFrame& to);
+
+// The angle between the approach vectors of `from` and `to` (rad): how far the fingers point
+// away from where they should, whatever the roll about them.
+double ApproachTilt(const HandFrame& from, const HandFrame& to);
+
+// The orientation error of the hand (from the ARM's feedback) against the planned frame:
+// FrameAngle(planned, hand) (rad).
+double OrientationError(const ArmFeedback& feedback);
+
+// PESV (4.6.2, "the position and orientation of the hand"): the position error along the
+// sliding vector exceeds tuning.pesv_tolerance, or the orientation error exceeds
+// tuning.pesv_orientation_tolerance.
 bool Pesv(const ArmFeedback& feedback, const ActionTuning& tuning);
 
-// NEAR-DESTINATION: the hand within tuning.near_destination_tolerance of `destination`.
-bool NearDestination(const ArmFeedback& feedback, const Vec3& destination,
+// "position error along the sliding vector 3.0 mm, orientation error 0.012 rad": the numbers
+// behind PESV, for a rationale.
+std::string DescribePesv(const ArmFeedback& feedback);
+
+// NEAR-DESTINATION: the hand within tuning.near_destination_tolerance of `destination`'s
+// position and its approach vector within tuning.near_destination_tilt_tolerance of
+// `destination`'s.
+bool NearDestination(const ArmFeedback& feedback, const HandFrame& destination,
                      const ActionTuning& tuning);
 
 // A touch sensor reading above tuning.touch_threshold.
@@ -75,6 +96,9 @@ HeldMotion ReadHeldMotion(const PrimitiveReply& reply, const AnalysisInput& inpu
 
 // "12.0 mm".
 std::string Millimetres(double metres);
+
+// "0.123 rad".
+std::string Radians(double radians);
 
 }  // namespace mend::core
 

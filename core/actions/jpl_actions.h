@@ -27,6 +27,8 @@ std::unique_ptr<ActionRoutines> MakeSearchLeft(const ActionTuning& tuning);   //
 std::unique_ptr<ActionRoutines> MakeSearchRight(const ActionTuning& tuning);  // search.cc
 std::unique_ptr<ActionRoutines> MakeMoveHandToGraspPerpendicular(
     const ActionTuning& tuning);  // move_hand_to_grasp_perpendicular.cc
+std::unique_ptr<ActionRoutines> MakeMoveHandToGraspOtherPerpendicular(
+    const ActionTuning& tuning);  // move_hand_to_grasp_perpendicular.cc
 // ARM actions, specialisations of SEPARATE (3.4.1 2)
 std::unique_ptr<ActionRoutines> MakeCloseUntilTouch(
     const ActionTuning& tuning);                                        // close_until_touch.cc

@@ -43,10 +43,13 @@ class MoveHandToGrasp : public ActionRoutines {
   }
 
   // FRA-ROUTINE (Fig 4.4, 4.6.1, 4.6.2): SATURATION? no: SERVO-ERROR (LOCATION and
-  // NOT-GRASPABLE unlikely); yes: NEAR-DESTINATION (the grasp frame from belief)? no:
-  // COLLISION; yes: PESV? yes: SERVO-ERROR; no: LOCATION, and NOT-GRASPABLE unless the EYE saw
-  // the rock clearly narrower than the open hand. A touch after the move (FINISH-UP) means the
-  // fingers came down off-centre: SERVO-ERROR with PESV, else LOCATION.
+  // NOT-GRASPABLE unlikely); yes: NEAR-DESTINATION (the grasp frame from belief, position and
+  // tilt of the fingers)? no: COLLISION; yes: PESV (position along the sliding vector, and
+  // orientation)? yes: SERVO-ERROR; no: LOCATION, and NOT-GRASPABLE unless the EYE saw the rock
+  // clearly narrower than the open hand. A touch after the move (FINISH-UP) means the fingers
+  // came down off-centre: SERVO-ERROR with PESV, else LOCATION. NOT-REACHABLE: the grasp frame
+  // is out of the arm's reach, which nothing of the model explains (no servo error: the arm
+  // did not move).
   FraResult Fra(const AnalysisInput& input) const override {
     const std::string& rock = Arg(input.call, 0);
     const FailureReasonRef servo = Reason(FailureKind::kOperational, "SERVO-ERROR");
@@ -57,8 +60,7 @@ class MoveHandToGrasp : public ActionRoutines {
     const ObjectDescriptor* object = input.world.FindObject(rock);
     if (reply == nullptr || object == nullptr) return FraVerdict({}, {}, "no move was made");
     const bool pesv = Pesv(reply->arm, tuning());
-    const std::string error = "position error along the sliding vector " +
-                              Millimetres(PositionErrorAlongSliding(reply->arm));
+    const std::string error = DescribePesv(reply->arm);
     if (input.failure.source == FailureSource::kPostcondition) {
       if (pesv) return FraVerdict({servo}, {location}, "touch after the move; " + error + ": PESV");
       return FraVerdict({location}, {servo}, "touch after the move; " + error + ": no PESV");
@@ -70,10 +72,11 @@ class MoveHandToGrasp : public ActionRoutines {
       return FraVerdict({servo}, {location, graspable},
                         "TOLERANCE-EXCEEDED without SATURATION: SERVO-ERROR");
     }
-    const Vec3 destination = GraspFrame(*object, tuning()).position;
-    const std::string distance = "hand " +
-                                 Millimetres(Norm(reply->arm.hand.position - destination)) +
-                                 " from the grasp frame";
+    const HandFrame destination = GraspFrame(*object, tuning());
+    const std::string distance =
+        "hand " + Millimetres(Norm(reply->arm.hand.position - destination.position)) +
+        " from the grasp frame, fingers tilted " +
+        Radians(ApproachTilt(destination, reply->arm.hand));
     if (!NearDestination(reply->arm, destination, tuning())) {
       return FraVerdict({collision}, {}, "SATURATION, not NEAR-DESTINATION (" + distance + ")");
     }

@@ -2,6 +2,10 @@
 // perpendicular direction"): the recovery of DOUBLE-TOUCH, where both fingers came down on an
 // object too wide in that orientation. From `frame`, the hand at the failure, the hand rises,
 // turns its sliding vector a quarter turn about the approach vector and descends again.
+// MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR(object, frame) turns it a quarter turn the other way:
+// the same grasp with the hand rolled a half turn (the jaw is symmetric), the reachable
+// alternative when the first turn asks more of the wrist than its joint ranges allow. Twins,
+// one file.
 #include "core/actions/belief_checks.h"
 #include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
@@ -13,19 +17,21 @@ namespace {
 
 class MoveHandToGraspPerpendicular : public ActionRoutines {
  public:
-  explicit MoveHandToGraspPerpendicular(const ActionTuning& tuning)
-      : ActionRoutines("MOVE-HAND-TO-GRASP-PERPENDICULAR", {ParamKind::kObject, ParamKind::kFrame},
-                       tuning) {}
+  MoveHandToGraspPerpendicular(std::string name, int turn, const ActionTuning& tuning)
+      : ActionRoutines(std::move(name), {ParamKind::kObject, ParamKind::kFrame}, tuning),
+        turn_(turn) {}
 
-  // INTERPRET: up, turn the sliding vector to approach x sliding, down at the same place.
+  // INTERPRET: up, turn the sliding vector to approach x sliding (times turn_), down at the
+  // same place.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
     const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
     const FrameDescriptor* failure = world.FindFrame(Arg(call, 1));
     if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
     if (failure == nullptr) return {{}, "no frame " + Arg(call, 1)};
     HandFrame target = failure->frame;
-    target.sliding =
-        HorizontalUnit(Cross(failure->frame.approach, failure->frame.sliding), {1, 0, 0});
+    target.sliding = HorizontalUnit(
+        static_cast<double>(turn_) * Cross(failure->frame.approach, failure->frame.sliding),
+        {1, 0, 0});
     return {RaiseOverAndDescend(world, *object, target, tuning()), std::nullopt};
   }
 
@@ -38,8 +44,16 @@ class MoveHandToGraspPerpendicular : public ActionRoutines {
     return result;
   }
 
-  // FRA-ROUTINE: as SEARCH's.
-  FraResult Fra(const AnalysisInput& input) const override { return SearchFra(input); }
+  // FRA-ROUTINE: as SEARCH's. NOT-REACHABLE: the position was reached at the failure, so it is
+  // the turn that is out of reach: ROLL-LIMIT, corrected by the other turn (actions.kb); the
+  // other turn has no alternative left, and nothing of its model explains it.
+  FraResult Fra(const AnalysisInput& input) const override {
+    if (turn_ > 0) {
+      return SearchFra(input, {Reason(FailureKind::kOperational, "ROLL-LIMIT")},
+                       "the quarter turn asks more of the wrist than its ranges allow");
+    }
+    return SearchFra(input, {}, "neither quarter turn is within reach");
+  }
 
  protected:
   Judgement CheckCondition(const Condition& condition, const ActionCall& call,
@@ -49,12 +63,21 @@ class MoveHandToGraspPerpendicular : public ActionRoutines {
     if (condition.what.name == "LOCATION") return JudgeLocationKnown(world, Arg(call, 0));
     return ActionRoutines::CheckCondition(condition, call, world);
   }
+
+ private:
+  int turn_;  // +1: sliding := approach x sliding; -1: sliding x approach
 };
 
 }  // namespace
 
 std::unique_ptr<ActionRoutines> MakeMoveHandToGraspPerpendicular(const ActionTuning& tuning) {
-  return std::make_unique<MoveHandToGraspPerpendicular>(tuning);
+  return std::make_unique<MoveHandToGraspPerpendicular>("MOVE-HAND-TO-GRASP-PERPENDICULAR", +1,
+                                                        tuning);
+}
+
+std::unique_ptr<ActionRoutines> MakeMoveHandToGraspOtherPerpendicular(const ActionTuning& tuning) {
+  return std::make_unique<MoveHandToGraspPerpendicular>("MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR",
+                                                        -1, tuning);
 }
 
 }  // namespace mend::core

@@ -37,7 +37,8 @@ FinishUpResult SettleAroundObject(const ActionCall& call,
   return FinishUpResult::Ok();
 }
 
-FraResult SearchFra(const AnalysisInput& input) {
+FraResult SearchFra(const AnalysisInput& input, std::vector<FailureReasonRef> unreachable,
+                    const std::string& unreachable_why) {
   const FailureReasonRef servo = Reason(FailureKind::kOperational, "SERVO-ERROR");
   const FailureReasonRef location =
       Reason(FailureKind::kInformation, "LOCATION", {Arg(input.call, 0)});
@@ -46,6 +47,9 @@ FraResult SearchFra(const AnalysisInput& input) {
   }
   const PrimitiveReply* reply = FailedReply(input);
   if (reply == nullptr) return FraVerdict({}, {}, "no move was made");
+  if (reply->completion == Completion::kNotReachable) {
+    return FraVerdict(std::move(unreachable), {}, "NOT-REACHABLE: " + unreachable_why);
+  }
   if (!Saturated(*reply)) {
     return FraVerdict({servo}, {location}, "TOLERANCE-EXCEEDED without SATURATION: SERVO-ERROR");
   }

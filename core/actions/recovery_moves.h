@@ -26,8 +26,11 @@ FinishUpResult SettleAroundObject(const ActionCall& call,
 
 // FRA-ROUTINE of those actions: TOLERANCE-EXCEEDED without SATURATION is SERVO-ERROR; a
 // SATURATION or a touch after the move means the object is not where the recovery assumed,
-// LOCATION(object) (SERVO-ERROR unlikely).
-FraResult SearchFra(const AnalysisInput& input);
+// LOCATION(object) (SERVO-ERROR unlikely). NOT-REACHABLE is no servo error (the arm did not
+// move): `unreachable` are the reasons the action's model gives it (the reachable alternative
+// is their correction), none when nothing of the model explains it (as MOVE-HAND-TO-GRASP's).
+FraResult SearchFra(const AnalysisInput& input, std::vector<FailureReasonRef> unreachable,
+                    const std::string& unreachable_why);
 
 }  // namespace mend::core
 

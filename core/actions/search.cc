@@ -39,7 +39,13 @@ class Search : public ActionRoutines {
 
   // FRA-ROUTINE: as MOVE-HAND-TO-GRASP's moves: TOLERANCE-EXCEEDED alone is SERVO-ERROR;
   // SATURATION or a touch after the move means the object is not where the search assumed.
-  FraResult Fra(const AnalysisInput& input) const override { return SearchFra(input); }
+  // NOT-REACHABLE: the hand keeps the orientation it had at the failure, so the search point
+  // itself is out of reach: the object is not where the search assumed either, and the
+  // correction is LOCATION's, a re-approach (LOC-ACC, MOVE-HAND-TO-GRASP).
+  FraResult Fra(const AnalysisInput& input) const override {
+    return SearchFra(input, {Reason(FailureKind::kInformation, "LOCATION", {Arg(input.call, 0)})},
+                     "the search point, in the orientation of the failure, is out of reach");
+  }
 
  protected:
   Judgement CheckCondition(const Condition& condition, const ActionCall& call,

@@ -61,6 +61,7 @@ class Transport : public ActionRoutines {
   // that moved still holding the rock rules out MOVABLE; saturating on the final lowering
   // leaves an occupied station (NOT-AT) possible. TOLERANCE-EXCEEDED or a placement off the
   // station is SERVO-ERROR; a rock no longer felt after the move was PROPPED or not IN-HAND.
+  // NOT-REACHABLE (the arm did not move) is no servo error: nothing of the model explains it.
   FraResult Fra(const AnalysisInput& input) const override {
     const std::string& rock = Arg(input.call, 0);
     const FailureReasonRef servo = Reason(FailureKind::kOperational, "SERVO-ERROR");
@@ -77,6 +78,9 @@ class Transport : public ActionRoutines {
       return FraVerdict({servo}, {}, "placement outside STATION-TOLERANCE-LIMIT");
     }
     const PrimitiveReply* reply = FailedReply(input);
+    if (reply != nullptr && reply->completion == Completion::kNotReachable) {
+      return FraVerdict({}, {}, "NOT-REACHABLE: the frame over the station is out of reach");
+    }
     if (reply == nullptr || !Saturated(*reply)) {
       return FraVerdict({servo}, {}, "TOLERANCE-EXCEEDED without SATURATION: SERVO-ERROR");
     }

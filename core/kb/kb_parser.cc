@@ -1,18 +1,24 @@
 #include "core/kb/kb_parser.h"
 
 #include <algorithm>
-#include <fstream>
+#include <cstdint>
 #include <map>
-#include <sstream>
+#include <set>
+#include <string_view>
 
 #include "core/kb/sexpr.h"
 #include "core/kb/statement.h"
 #include "core/kb/symbol.h"
+#include "core/number_text.h"
 #include "core/operative/completion.h"
 #include "core/suggest.h"
+#include "core/text_file.h"
 
 namespace mend::core {
 namespace {
+
+// SEVERITY orders explanations; a bound far beyond any use keeps sums of them in an int.
+constexpr std::int64_t kMaxSeverity = 1000000;
 
 Proposition Plain(const LocatedProposition& located) {
   Proposition p{located.name.text, {}};
@@ -39,13 +45,13 @@ std::string AtLine(const SourceLocation& at) {
 // Resolves shape-checked statements into action models, reporting every semantic error.
 class Builder {
  public:
-  explicit Builder(std::vector<Diagnostic>* diagnostics) : diagnostics_(diagnostics) {}
+  explicit Builder(DiagnosticSink* sink) : sink_(sink) {}
 
   void Define(const Statement& s) {
     const auto found = models_.find(s.action.text);
     if (found != models_.end()) {
-      Error(s.action.location, "action '" + s.action.text +
-                                   "' is defined twice; first defined at " +
+      Error(s.action.location, "action " + QuoteInput(s.action.text) +
+                                   " is defined twice; first defined at " +
                                    AtLine(found->second.location));
       return;
     }
@@ -57,7 +63,7 @@ class Builder {
     if (s.value.text == "EFFECTOR" || s.value.text == "SENSOR") {
       model.type = s.value.text == "EFFECTOR" ? ActionType::kEffector : ActionType::kSensor;
     } else {
-      Error(s.value.location, "ACTION-TYPE is EFFECTOR or SENSOR, not '" + s.value.text + "'" +
+      Error(s.value.location, "ACTION-TYPE is EFFECTOR or SENSOR, not " + QuoteInput(s.value.text) +
                                   DidYouMean(s.value.text, {"EFFECTOR", "SENSOR"}));
     }
     models_.emplace(model.name, std::move(model));
@@ -104,15 +110,12 @@ class Builder {
         AddTrigger(s, reason);
         break;
       case Relation::kSeverity:
-        if (ClassifySymbol(s.value.text) != SymbolKind::kInteger) {
-          Error(s.value.location, "SEVERITY is an integer, not '" + s.value.text + "'");
-        } else {
-          reason->severity = std::stoi(s.value.text);
-        }
+        SetSeverity(s.value, reason);
         break;
       case Relation::kDecider:
         if (s.value.text != "SIMPLE" && s.value.text != "COMPLEX") {
-          Error(s.value.location, "DECIDER class is SIMPLE or COMPLEX, not '" + s.value.text + "'" +
+          Error(s.value.location, "DECIDER class is SIMPLE or COMPLEX, not " +
+                                      QuoteInput(s.value.text) +
                                       DidYouMean(s.value.text, {"SIMPLE", "COMPLEX"}));
         } else {
           reason->decider =
@@ -131,7 +134,20 @@ class Builder {
 
  private:
   void Error(const SourceLocation& at, std::string message) {
-    diagnostics_->push_back(MakeError(at, std::move(message)));
+    sink_->Error(at, std::move(message));
+  }
+
+  void SetSeverity(const Symbol& value, FailureReason* reason) {
+    if (ClassifySymbol(value.text) != SymbolKind::kInteger) {
+      Error(value.location, "SEVERITY is an integer, not " + QuoteInput(value.text));
+      return;
+    }
+    const Converted<std::int64_t> severity = ToInteger(value.text, -kMaxSeverity, kMaxSeverity);
+    if (!severity.ok()) {
+      Error(value.location, "SEVERITY " + QuoteInput(value.text) + " " + severity.problem);
+      return;
+    }
+    reason->severity = static_cast<int>(*severity.value);
   }
 
   std::vector<std::string> ActionNames() const {
@@ -141,11 +157,10 @@ class Builder {
   }
 
   void CheckUniqueParams(const std::vector<Symbol>& params) {
-    for (std::size_t i = 0; i < params.size(); ++i) {
-      for (std::size_t j = 0; j < i; ++j) {
-        if (params[i].text == params[j].text) {
-          Error(params[i].location, "parameter '" + params[i].text + "' is declared twice");
-        }
+    std::set<std::string_view> seen;  // not a scan per parameter: a list may be long
+    for (const Symbol& param : params) {
+      if (!seen.insert(param.text).second) {
+        Error(param.location, "parameter " + QuoteInput(param.text) + " is declared twice");
       }
     }
   }
@@ -154,7 +169,8 @@ class Builder {
                        const SourceLocation& params_at) {
     const auto it = models_.find(action.text);
     if (it == models_.end()) {
-      Error(action.location, "action '" + action.text + "' is not defined (no ACTION-TYPE)" +
+      Error(action.location, "action " + QuoteInput(action.text) +
+                                 " is not defined (no ACTION-TYPE)" +
                                  DidYouMean(action.text, ActionNames()));
       return nullptr;
     }
@@ -177,8 +193,9 @@ class Builder {
       if (std::find(model.params.begin(), model.params.end(), arg.text) != model.params.end()) {
         continue;
       }
-      Error(arg.location, "parameter '" + arg.text + "' is not declared by " + model.name + " " +
-                              ParamText(model.params) + DidYouMean(arg.text, model.params));
+      Error(arg.location, "parameter " + QuoteInput(arg.text) + " is not declared by " +
+                              model.name + " " + ParamText(model.params) +
+                              DidYouMean(arg.text, model.params));
       ok = false;
     }
     return ok;
@@ -211,7 +228,7 @@ class Builder {
     const std::vector<std::string>& known = KnownTriggers();
     if (std::find(known.begin(), known.end(), s.value.text) == known.end()) {
       Error(s.value.location,
-            "unknown trigger '" + s.value.text + "'" + DidYouMean(s.value.text, known));
+            "unknown trigger " + QuoteInput(s.value.text) + DidYouMean(s.value.text, known));
       return;
     }
     if (std::find(reason->triggers.begin(), reason->triggers.end(), s.value.text) !=
@@ -265,7 +282,7 @@ class Builder {
     return false;
   }
 
-  std::vector<Diagnostic>* diagnostics_;
+  DiagnosticSink* sink_;
   std::map<std::string, ActionModel> models_;
   std::map<std::string, SourceLocation> facts_;
   std::map<std::string, SourceLocation> annotations_;
@@ -293,28 +310,31 @@ const std::vector<std::string>& KnownTriggers() {
 
 Parsed<KnowledgeBase> ParseKnowledgeBase(std::string_view text, const std::string& file) {
   Parsed<KnowledgeBase> parsed;
+  DiagnosticSink sink(&parsed.diagnostics, file);
+  std::string storage;
   std::vector<Statement> statements;
-  for (const SExpr& form : ReadSExprs(text, file, &parsed.diagnostics)) {
-    if (std::optional<Statement> s = ReadStatement(form, file, &parsed.diagnostics)) {
-      statements.push_back(std::move(*s));
+  if (CheckTextSize(text, kMaxKnowledgeFileBytes, file, &sink)) {
+    for (const SExpr& form : ReadSExprs(PrepareText(text, &storage), file, &sink)) {
+      if (sink.full()) break;
+      if (std::optional<Statement> s = ReadStatement(form, file, &sink)) {
+        statements.push_back(std::move(*s));
+      }
     }
   }
   // definitions first, then facts, then what is said about failure reasons: order-free files
-  Builder builder(&parsed.diagnostics);
+  Builder builder(&sink);
   for (const Statement& s : statements) {
-    if (s.relation == Relation::kActionType) builder.Define(s);
+    if (s.relation == Relation::kActionType && !sink.full()) builder.Define(s);
   }
   for (const Statement& s : statements) {
-    if (s.relation != Relation::kActionType && !IsAnnotation(s.relation)) builder.AddFact(s);
+    if (s.relation != Relation::kActionType && !IsAnnotation(s.relation) && !sink.full()) {
+      builder.AddFact(s);
+    }
   }
   for (const Statement& s : statements) {
-    if (IsAnnotation(s.relation)) builder.Annotate(s);
+    if (IsAnnotation(s.relation) && !sink.full()) builder.Annotate(s);
   }
-  std::stable_sort(parsed.diagnostics.begin(), parsed.diagnostics.end(),
-                   [](const Diagnostic& a, const Diagnostic& b) {
-                     return std::pair(a.location.line, a.location.column) <
-                            std::pair(b.location.line, b.location.column);
-                   });
+  sink.Finish();
   if (HasErrors(parsed.diagnostics)) return parsed;
   KnowledgeBase kb;
   for (auto& [name, model] : builder.TakeModels()) kb.Add(std::move(model));
@@ -323,23 +343,14 @@ Parsed<KnowledgeBase> ParseKnowledgeBase(std::string_view text, const std::strin
   return parsed;
 }
 
-bool ReadTextFile(const std::string& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *text = buffer.str();
-  return true;
-}
-
 Parsed<KnowledgeBase> LoadKnowledgeBaseFile(const std::string& path) {
-  std::string text;
-  if (!ReadTextFile(path, &text)) {
+  Parsed<std::string> text = ReadTextFile(path, kMaxKnowledgeFileBytes);
+  if (!text.ok()) {
     Parsed<KnowledgeBase> parsed;
-    parsed.diagnostics.push_back(MakeError(SourceLocation{path, 0, 0}, "cannot read file"));
+    parsed.diagnostics = std::move(text.diagnostics);
     return parsed;
   }
-  return ParseKnowledgeBase(text, path);
+  return ParseKnowledgeBase(*text.value, path);
 }
 
 }  // namespace mend::core

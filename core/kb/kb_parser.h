@@ -14,16 +14,16 @@ namespace mend::core {
 // completion messages (TOLERANCE-EXCEEDED, SATURATION, NOT-REACHABLE, NOT-FOUND).
 const std::vector<std::string>& KnownTriggers();
 
-// Parses the knowledge file `text` (called `file` in diagnostics). The whole file is checked
-// first: the knowledge base is returned only when no error was found. Step names that are not
-// actions are kept in KnowledgeBase::UnresolvedSteps() for the plan library to resolve.
+// Parses the knowledge file `text` (called `file` in diagnostics; at most kMaxKnowledgeFileBytes,
+// CR, CRLF and a byte-order mark allowed). The whole file is checked first, up to
+// kMaxErrorsPerFile errors: the knowledge base is returned only when no error was found. Step
+// names that are not actions are kept in KnowledgeBase::UnresolvedSteps() for the plan library
+// to resolve.
 Parsed<KnowledgeBase> ParseKnowledgeBase(std::string_view text, const std::string& file);
 
-// Reads and parses the file at `path` (a missing file is a diagnostic too).
+// Reads (ReadTextFile, core/text_file.h) and parses the file at `path`; a file that cannot be
+// read is a diagnostic too.
 Parsed<KnowledgeBase> LoadKnowledgeBaseFile(const std::string& path);
-
-// Reads a whole text file into `text`; false when it cannot be read.
-bool ReadTextFile(const std::string& path, std::string* text);
 
 }  // namespace mend::core
 

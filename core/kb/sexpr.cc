@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "core/text_file.h"
+
 namespace mend::core {
 namespace {
 
@@ -55,6 +57,21 @@ class Cursor {
   int column_ = 1;
 };
 
+// Appends `expr` as text to `out` until `out` holds `max_bytes` bytes.
+void AppendText(const SExpr& expr, std::size_t max_bytes, std::string* out) {
+  if (out->size() >= max_bytes) return;
+  if (expr.is_atom()) {
+    out->append(expr.atom, 0, max_bytes - out->size());
+    return;
+  }
+  *out += "(";
+  for (std::size_t i = 0; i < expr.items.size() && out->size() < max_bytes; ++i) {
+    if (i > 0) *out += " ";
+    AppendText(expr.items[i], max_bytes, out);
+  }
+  if (out->size() < max_bytes) *out += ")";
+}
+
 }  // namespace
 
 SourceLocation LocationOf(const SExpr& expr, const std::string& file) {
@@ -62,13 +79,13 @@ SourceLocation LocationOf(const SExpr& expr, const std::string& file) {
 }
 
 std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
-                              std::vector<Diagnostic>* diagnostics) {
+                              DiagnosticSink* sink) {
   std::vector<SExpr> forms;
   std::vector<SExpr> open;  // the lists being read, outermost first
+  int skipped_depth = 0;    // > 0 inside a list nested too deep, which is left out
   Cursor cursor(text);
   auto close_all_open = [&]() {
-    diagnostics->push_back(MakeError(LocationOf(open.front(), file),
-                                     "unbalanced parentheses: this '(' is never closed"));
+    sink->Error(LocationOf(open.front(), file), "unbalanced parentheses: this '(' is never closed");
     while (open.size() > 1) {
       SExpr inner = std::move(open.back());
       open.pop_back();
@@ -76,14 +93,23 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
     }
     forms.push_back(std::move(open.back()));
     open.clear();
+    skipped_depth = 0;
   };
-  for (cursor.SkipTrivia(); !cursor.done(); cursor.SkipTrivia()) {
+  for (cursor.SkipTrivia(); !cursor.done() && !sink->full(); cursor.SkipTrivia()) {
     const int line = cursor.line();
     const int column = cursor.column();
     const char c = cursor.peek();
     if (c == '(') {
       if (!open.empty() && column == 1) close_all_open();
       cursor.Advance();
+      if (skipped_depth > 0 || open.size() >= static_cast<std::size_t>(kMaxNestingDepth)) {
+        if (skipped_depth++ == 0) {
+          sink->Error(SourceLocation{file, line, column}, "lists nest more than " +
+                                                              std::to_string(kMaxNestingDepth) +
+                                                              " deep here; this list is left out");
+        }
+        continue;
+      }
       SExpr list;
       list.kind = SExpr::Kind::kList;
       list.line = line;
@@ -91,9 +117,13 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
       open.push_back(std::move(list));
     } else if (c == ')') {
       cursor.Advance();
+      if (skipped_depth > 0) {
+        --skipped_depth;
+        continue;
+      }
       if (open.empty()) {
-        diagnostics->push_back(MakeError(SourceLocation{file, line, column},
-                                         "unbalanced parentheses: ')' has no matching '('"));
+        sink->Error(SourceLocation{file, line, column},
+                    "unbalanced parentheses: ')' has no matching '('");
         continue;
       }
       SExpr done = std::move(open.back());
@@ -108,15 +138,25 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
       atom.atom = cursor.ReadAtom();
       atom.line = line;
       atom.column = column;
+      if (skipped_depth > 0) continue;
       if (open.empty()) {
-        diagnostics->push_back(MakeError(SourceLocation{file, line, column},
-                                         "'" + atom.atom + "' stands outside any '(...)' form"));
+        sink->Error(SourceLocation{file, line, column},
+                    QuoteInput(atom.atom) + " stands outside any '(...)' form");
       } else {
         open.back().items.push_back(std::move(atom));
       }
     }
   }
   if (!open.empty()) close_all_open();
+  return forms;
+}
+
+std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
+                              std::vector<Diagnostic>* diagnostics) {
+  DiagnosticSink sink(diagnostics, file);
+  std::string storage;
+  std::vector<SExpr> forms = ReadSExprs(PrepareText(text, &storage), file, &sink);
+  sink.Finish();
   return forms;
 }
 
@@ -128,6 +168,12 @@ std::string ToString(const SExpr& expr) {
     text += ToString(expr.items[i]);
   }
   return text + ")";
+}
+
+std::string QuoteForm(const SExpr& expr) {
+  std::string text;
+  AppendText(expr, kMaxQuotedBytes + 1, &text);
+  return QuoteInput(text);
 }
 
 }  // namespace mend::core

@@ -24,10 +24,15 @@ struct SExpr {
   bool is_list() const { return kind == Kind::kList; }
 };
 
-// Reads every top-level form of `text` (named `file` in diagnostics). Unbalanced parentheses
-// are reported and recovered from: a stray ')' is skipped, and a '(' in column 1 while a form
-// is still open closes that form (reported at its unclosed '('), so one typo does not swallow
-// the rest of the file. Atoms at top level are reported too.
+// Reads every top-level form of `text` (named `file` in diagnostics; normalised text, see
+// core/text_file.h). Unbalanced parentheses are reported and recovered from: a stray ')' is
+// skipped, and a '(' in column 1 while a form is still open closes that form (reported at its
+// unclosed '('), so one typo does not swallow the rest of the file. Atoms at top level are
+// reported too. A list nested more than kMaxNestingDepth deep is reported at its '(' and left
+// out (with all it holds); reading stops when `sink` is full.
+std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file, DiagnosticSink* sink);
+
+// As above, with a sink of its own over `diagnostics` (sorted when done).
 std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
                               std::vector<Diagnostic>* diagnostics);
 
@@ -36,6 +41,10 @@ SourceLocation LocationOf(const SExpr& expr, const std::string& file);
 
 // `expr` written back as text, e.g. "(NEEDED LOCATE (rock) LOCATION (rock))".
 std::string ToString(const SExpr& expr);
+
+// `expr` written back for a message: QuoteInput of its text, which is built only as far as
+// the quote shows it (a huge form costs no more than a small one).
+std::string QuoteForm(const SExpr& expr);
 
 }  // namespace mend::core
 

@@ -73,15 +73,15 @@ const RelationSpec& SpecOf(Relation relation) {
 class SlotReader {
  public:
   SlotReader(const std::vector<SExpr>& items, std::size_t first, const std::string& file,
-             std::vector<Diagnostic>* diagnostics)
-      : items_(items), next_(first), file_(file), diagnostics_(diagnostics) {}
+             DiagnosticSink* sink)
+      : items_(items), next_(first), file_(file), sink_(sink) {}
 
   bool at_end() const { return next_ >= items_.size(); }
   std::size_t remaining() const { return items_.size() - next_; }
   const SExpr& peek() const { return items_[next_]; }
 
   bool Error(const SExpr& at, std::string message) {
-    diagnostics_->push_back(MakeError(LocationOf(at, file_), std::move(message)));
+    sink_->Error(LocationOf(at, file_), std::move(message));
     return false;
   }
 
@@ -92,16 +92,16 @@ class SlotReader {
       *out = Symbol{item.atom, LocationOf(item, file_)};
       return true;
     }
-    return Error(item, "expected " + std::string(what) + " (an upper-case name), found '" +
-                           ToString(item) + "'");
+    return Error(
+        item, "expected " + std::string(what) + " (an upper-case name), found " + QuoteForm(item));
   }
 
   // A list of symbols; `parameters_only` demands lower-case parameters (a declaration).
   bool ReadSymbolList(bool parameters_only, std::vector<Symbol>* out, SourceLocation* where) {
     const SExpr& item = items_[next_++];
     if (!item.is_list()) {
-      return Error(item, "expected a parenthesised parameter list such as (rock), found '" +
-                             item.atom + "'");
+      return Error(item, "expected a parenthesised parameter list such as (rock), found " +
+                             QuoteInput(item.atom));
     }
     *where = LocationOf(item, file_);
     bool ok = true;
@@ -116,7 +116,7 @@ class SlotReader {
       if (item.items.empty() || item.items.front().is_list()) {
         return Error(item, "expected a condition such as (EMPTY-HAND) or WITHIN-GRASP (rock)");
       }
-      SlotReader inner(item.items, 0, file_, diagnostics_);
+      SlotReader inner(item.items, 0, file_, sink_);
       if (!inner.ReadName("a condition name", &out->name)) return false;
       bool ok = true;
       while (!inner.at_end())
@@ -152,8 +152,7 @@ class SlotReader {
 
   bool ReadValue(Symbol* out) {
     const SExpr& item = items_[next_++];
-    if (item.is_list())
-      return Error(item, "expected a single value, found '" + ToString(item) + "'");
+    if (item.is_list()) return Error(item, "expected a single value, found " + QuoteForm(item));
     *out = Symbol{item.atom, LocationOf(item, file_)};
     return true;
   }
@@ -161,19 +160,20 @@ class SlotReader {
  private:
   bool ReadArgument(const SExpr& element, bool parameters_only, std::vector<Symbol>* out) {
     if (element.is_list()) {
-      return Error(element, "expected a symbol, found the list '" + ToString(element) + "'");
+      return Error(element, "expected a symbol, found the list " + QuoteForm(element));
     }
     const SymbolKind kind = ClassifySymbol(element.atom);
     if (kind == SymbolKind::kMixedCase) {
-      return Error(element, "symbol '" + element.atom +
-                                "' mixes upper and lower case: parameters are lower case, "
+      return Error(element, "symbol " + QuoteInput(element.atom) +
+                                " mixes upper and lower case: parameters are lower case, "
                                 "constants upper case");
     }
     if (parameters_only && kind != SymbolKind::kParameter) {
-      return Error(element, "parameter '" + element.atom + "' must be a lower-case name");
+      return Error(element, "parameter " + QuoteInput(element.atom) + " must be a lower-case name");
     }
     if (kind == SymbolKind::kInvalid || kind == SymbolKind::kInteger) {
-      return Error(element, "'" + element.atom + "' is not a parameter, constant or ?variable");
+      return Error(element,
+                   QuoteInput(element.atom) + " is not a parameter, constant or ?variable");
     }
     out->push_back(Symbol{element.atom, LocationOf(element, file_)});
     return true;
@@ -182,7 +182,7 @@ class SlotReader {
   const std::vector<SExpr>& items_;
   std::size_t next_;
   const std::string& file_;
-  std::vector<Diagnostic>* diagnostics_;
+  DiagnosticSink* sink_;
 };
 
 bool SlotReader::ReadReason(ReasonRef* out) {
@@ -190,23 +190,23 @@ bool SlotReader::ReadReason(ReasonRef* out) {
   const std::string expected =
       "expected a failure reason such as (OPERATIONAL-ERROR LOCATE (rock) INACCURACY)";
   if (!item.is_list() || item.items.empty() || item.items.front().is_list()) {
-    return Error(item, expected + ", found '" + ToString(item) + "'");
+    return Error(item, expected + ", found " + QuoteForm(item));
   }
   const std::optional<Relation> relation = RelationFromName(item.items.front().atom);
   const std::optional<FailureKind> kind = relation ? FailureKindOf(*relation) : std::nullopt;
   if (!kind) {
     return Error(item.items.front(),
                  "a failure reason is an OPERATIONAL-ERROR, NEEDED, PRECONDITION or CONSTRAINT "
-                 "triple, not '" +
-                     item.items.front().atom + "'" +
+                 "triple, not " +
+                     QuoteInput(item.items.front().atom) +
                      DidYouMean(item.items.front().atom,
                                 {"OPERATIONAL-ERROR", "NEEDED", "PRECONDITION", "CONSTRAINT"}));
   }
   out->kind = *kind;
   out->location = LocationOf(item, file_);
-  SlotReader inner(item.items, 1, file_, diagnostics_);
+  SlotReader inner(item.items, 1, file_, sink_);
   if (inner.remaining() < 3) {
-    return Error(item, "failure reason " + ToString(item) +
+    return Error(item, "failure reason " + QuoteForm(item) +
                            " needs an action, a parameter list and what failed");
   }
   if (!inner.ReadName("an action name", &out->action)) return false;
@@ -214,7 +214,7 @@ bool SlotReader::ReadReason(ReasonRef* out) {
   if (!inner.ReadProposition(&out->what)) return false;
   if (!inner.at_end())
     return Error(inner.peek(),
-                 "unexpected '" + ToString(inner.peek()) + "' after the failure reason");
+                 "unexpected " + QuoteForm(inner.peek()) + " after the failure reason");
   return true;
 }
 
@@ -271,26 +271,25 @@ std::optional<FailureKind> FailureKindOf(Relation relation) {
 }
 
 std::optional<Statement> ReadStatement(const SExpr& form, const std::string& file,
-                                       std::vector<Diagnostic>* diagnostics) {
+                                       DiagnosticSink* sink) {
   if (form.items.empty() || form.items.front().is_list()) {
-    diagnostics->push_back(MakeError(LocationOf(form, file),
-                                     "a triple starts with a relation name, e.g. "
-                                     "(PRECONDITION GRASP (rock) WITHIN-GRASP (rock))"));
+    sink->Error(LocationOf(form, file),
+                "a triple starts with a relation name, e.g. "
+                "(PRECONDITION GRASP (rock) WITHIN-GRASP (rock))");
     return std::nullopt;
   }
   const SExpr& head = form.items.front();
   const std::optional<Relation> relation = RelationFromName(head.atom);
   if (!relation) {
-    diagnostics->push_back(
-        MakeError(LocationOf(head, file),
-                  "unknown relation '" + head.atom + "'" + DidYouMean(head.atom, RelationNames())));
+    sink->Error(LocationOf(head, file), "unknown relation " + QuoteInput(head.atom) +
+                                            DidYouMean(head.atom, RelationNames()));
     return std::nullopt;
   }
   const RelationSpec& spec = SpecOf(*relation);
   Statement statement;
   statement.relation = *relation;
   statement.location = LocationOf(form, file);
-  SlotReader reader(form.items, 1, file, diagnostics);
+  SlotReader reader(form.items, 1, file, sink);
   std::size_t groups = 0;
   for (Slot slot : spec.slots) {
     if (reader.at_end()) break;
@@ -299,10 +298,10 @@ std::optional<Statement> ReadStatement(const SExpr& form, const std::string& fil
   }
   const std::size_t written = groups + reader.remaining();
   if (written != spec.slots.size()) {
-    diagnostics->push_back(MakeError(
-        LocationOf(head, file),
-        "wrong number of arguments: " + head.atom + " takes " + std::to_string(spec.slots.size()) +
-            " (" + std::string(spec.signature) + "), got " + std::to_string(written)));
+    sink->Error(LocationOf(head, file), "wrong number of arguments: " + head.atom + " takes " +
+                                            std::to_string(spec.slots.size()) + " (" +
+                                            std::string(spec.signature) + "), got " +
+                                            std::to_string(written));
     return std::nullopt;
   }
   return statement;

@@ -82,7 +82,7 @@ struct Statement {
 
 // Checks the shape of one top-level form and returns it as a statement, or reports why not.
 std::optional<Statement> ReadStatement(const SExpr& form, const std::string& file,
-                                       std::vector<Diagnostic>* diagnostics);
+                                       DiagnosticSink* sink);
 
 }  // namespace mend::core
 

@@ -27,7 +27,7 @@ std::string PlanTokenKindName(PlanTokenKind kind) {
 }
 
 std::vector<PlanToken> LexPlan(std::string_view text, const std::string& file,
-                               std::vector<Diagnostic>* diagnostics) {
+                               DiagnosticSink* sink) {
   std::vector<PlanToken> tokens;
   int line = 1;
   int column = 1;
@@ -41,7 +41,7 @@ std::vector<PlanToken> LexPlan(std::string_view text, const std::string& file,
     }
     ++i;
   };
-  while (i < text.size()) {
+  while (i < text.size() && !sink->full()) {
     const char c = text[i];
     if (std::isspace(static_cast<unsigned char>(c)) != 0) {
       advance();
@@ -70,8 +70,8 @@ std::vector<PlanToken> LexPlan(std::string_view text, const std::string& file,
         break;
       default:
         if (!IsIdentifierChar(c) || c == '-') {
-          diagnostics->push_back(MakeError(SourceLocation{file, line, column},
-                                           std::string("unexpected character '") + c + "'"));
+          sink->Error(SourceLocation{file, line, column},
+                      "unexpected character " + QuoteInput(std::string_view(&text[i], 1)));
           advance();
           continue;
         }

@@ -32,10 +32,11 @@ struct PlanToken {
 // A readable name of a token kind for messages: "'('", "identifier", "end of file".
 std::string PlanTokenKindName(PlanTokenKind kind);
 
-// Splits `text` into tokens, ending with one kEnd token. A character that cannot start a token
-// is reported (named `file`) and skipped.
+// Splits `text` (normalised, see core/text_file.h) into tokens, ending with one kEnd token. A
+// character that cannot start a token is reported (named `file`) and skipped; lexing ends early
+// (with the kEnd token) once `sink` is full.
 std::vector<PlanToken> LexPlan(std::string_view text, const std::string& file,
-                               std::vector<Diagnostic>* diagnostics);
+                               DiagnosticSink* sink);
 
 }  // namespace mend::core
 

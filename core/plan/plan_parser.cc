@@ -1,11 +1,12 @@
 #include "core/plan/plan_parser.h"
 
 #include <algorithm>
+#include <set>
 
-#include "core/kb/kb_parser.h"
 #include "core/kb/symbol.h"
 #include "core/plan/plan_lexer.h"
 #include "core/suggest.h"
+#include "core/text_file.h"
 
 namespace mend::core {
 namespace {
@@ -16,20 +17,20 @@ std::string AtLine(const SourceLocation& at) {
 
 class PlanParser {
  public:
-  PlanParser(std::vector<PlanToken> tokens, const std::string& file,
-             std::vector<Diagnostic>* diagnostics)
-      : tokens_(std::move(tokens)), file_(file), diagnostics_(diagnostics) {}
+  PlanParser(std::vector<PlanToken> tokens, const std::string& file, DiagnosticSink* sink)
+      : tokens_(std::move(tokens)), file_(file), sink_(sink) {}
 
   PlanLibrary ParseFile() {
     PlanLibrary library;
-    while (Peek().kind != PlanTokenKind::kEnd) {
-      const std::size_t errors_before = diagnostics_->size();
+    while (Peek().kind != PlanTokenKind::kEnd && !sink_->full()) {
+      const std::size_t errors_before = sink_->errors();
       PlanDefinition plan;
       if (ParsePlan(&plan)) {
         if (const PlanDefinition* first = library.Find(plan.name)) {
-          Error(plan.location, "plan '" + plan.name + "' is defined twice; first defined at " +
+          Error(plan.location, "plan " + QuoteInput(plan.name) +
+                                   " is defined twice; first defined at " +
                                    AtLine(first->location));
-        } else if (diagnostics_->size() == errors_before) {
+        } else if (sink_->errors() == errors_before) {
           library.Add(std::move(plan));
         }
       } else {
@@ -52,11 +53,11 @@ class PlanParser {
     return SourceLocation{file_, token.line, token.column};
   }
   bool Error(const SourceLocation& at, std::string message) {
-    diagnostics_->push_back(MakeError(at, std::move(message)));
+    sink_->Error(at, std::move(message));
     return false;
   }
   std::string Found(const PlanToken& token) const {
-    return token.kind == PlanTokenKind::kIdentifier ? "'" + token.text + "'"
+    return token.kind == PlanTokenKind::kIdentifier ? QuoteInput(token.text)
                                                     : PlanTokenKindName(token.kind);
   }
   bool IsKeyword(const PlanToken& token, std::string_view word) const {
@@ -88,15 +89,16 @@ class PlanParser {
     }
     const SymbolKind kind = ClassifySymbol(token.text);
     if (kind == SymbolKind::kMixedCase) {
-      return Error(At(Take()), "name '" + token.text +
-                                   "' mixes upper and lower case: parameters are lower case, "
+      return Error(At(Take()), "name " + QuoteInput(token.text) +
+                                   " mixes upper and lower case: parameters are lower case, "
                                    "constants upper case");
     }
     if (wanted == SymbolKind::kName && kind != SymbolKind::kName) {
-      return Error(At(Take()), std::string(what) + " must be upper case, not '" + token.text + "'");
+      return Error(At(Take()),
+                   std::string(what) + " must be upper case, not " + QuoteInput(token.text));
     }
     if (wanted == SymbolKind::kParameter && kind != SymbolKind::kParameter) {
-      return Error(At(Take()), "parameter '" + token.text + "' must be lower case");
+      return Error(At(Take()), "parameter " + QuoteInput(token.text) + " must be lower case");
     }
     *out = Take().text;
     return true;
@@ -105,12 +107,13 @@ class PlanParser {
   bool ParseParams(PlanDefinition* plan) {
     if (Peek().kind != PlanTokenKind::kLParen) return true;  // "OPENING = BEGIN ... END"
     Take();
+    std::set<std::string> seen;  // not a scan per parameter: a list may be long
     while (Peek().kind != PlanTokenKind::kRParen) {
       const PlanToken& token = Peek();
       std::string param;
       if (!ReadSymbol(SymbolKind::kParameter, "a parameter", &param)) return false;
-      if (std::find(plan->params.begin(), plan->params.end(), param) != plan->params.end()) {
-        return Error(At(token), "parameter '" + param + "' is declared twice");
+      if (!seen.insert(param).second) {
+        return Error(At(token), "parameter " + QuoteInput(param) + " is declared twice");
       }
       plan->params.push_back(param);
       if (Peek().kind != PlanTokenKind::kComma) break;
@@ -131,10 +134,11 @@ class PlanParser {
       const SymbolKind kind = ClassifySymbol(arg.text);
       if (kind == SymbolKind::kParameter &&
           std::find(plan.params.begin(), plan.params.end(), arg.text) == plan.params.end()) {
-        Error(At(arg), "parameter '" + arg.text + "' is not declared by plan " + plan.name +
-                           DidYouMean(arg.text, plan.params));
+        Error(At(arg), "parameter " + QuoteInput(arg.text) + " is not declared by plan " +
+                           plan.name + DidYouMean(arg.text, plan.params));
       } else if (kind != SymbolKind::kParameter && kind != SymbolKind::kName) {
-        Error(At(arg), "argument '" + arg.text + "' is neither a parameter nor a constant");
+        Error(At(arg),
+              "argument " + QuoteInput(arg.text) + " is neither a parameter nor a constant");
       }
       step->args.push_back(Take().text);
       if (Peek().kind != PlanTokenKind::kComma) break;
@@ -152,7 +156,7 @@ class PlanParser {
     auto unterminated = [&]() { return Peek().kind == PlanTokenKind::kEnd || AtPlanHeader(); };
     while (!IsKeyword(Peek(), "END")) {
       if (unterminated()) {
-        return Error(At(begin), "plan '" + plan->name + "': BEGIN has no matching END");
+        return Error(At(begin), "plan " + QuoteInput(plan->name) + ": BEGIN has no matching END");
       }
       Step step;
       if (!ParseStep(*plan, &step)) return false;
@@ -160,14 +164,16 @@ class PlanParser {
       if (Peek().kind == PlanTokenKind::kSemicolon) {
         Take();
       } else if (unterminated()) {
-        return Error(At(begin), "plan '" + plan->name + "': BEGIN has no matching END");
+        return Error(At(begin), "plan " + QuoteInput(plan->name) + ": BEGIN has no matching END");
       } else if (!IsKeyword(Peek(), "END")) {
         return Error(At(Peek()), "expected ';' or END after step " + plan->steps.back().name +
                                      ", found " + Found(Peek()));
       }
     }
     Take();  // END
-    if (plan->steps.empty()) return Error(At(begin), "plan '" + plan->name + "' has no steps");
+    if (plan->steps.empty()) {
+      return Error(At(begin), "plan " + QuoteInput(plan->name) + " has no steps");
+    }
     return true;
   }
 
@@ -191,16 +197,23 @@ class PlanParser {
   std::vector<PlanToken> tokens_;
   std::size_t pos_ = 0;
   const std::string& file_;
-  std::vector<Diagnostic>* diagnostics_;
+  DiagnosticSink* sink_;
 };
 
 }  // namespace
 
 PlanLibrary ParsePlansPartially(std::string_view text, const std::string& file,
                                 std::vector<Diagnostic>* diagnostics) {
-  std::vector<PlanToken> tokens = LexPlan(text, file, diagnostics);
-  PlanParser parser(std::move(tokens), file, diagnostics);
-  return parser.ParseFile();
+  DiagnosticSink sink(diagnostics, file);
+  PlanLibrary library;
+  std::string storage;
+  if (CheckTextSize(text, kMaxKnowledgeFileBytes, file, &sink)) {
+    std::vector<PlanToken> tokens = LexPlan(PrepareText(text, &storage), file, &sink);
+    PlanParser parser(std::move(tokens), file, &sink);
+    library = parser.ParseFile();
+  }
+  sink.Finish();
+  return library;
 }
 
 Parsed<PlanLibrary> ParsePlans(std::string_view text, const std::string& file) {
@@ -212,13 +225,13 @@ Parsed<PlanLibrary> ParsePlans(std::string_view text, const std::string& file) {
 
 bool LoadPlanFile(const std::string& path, PlanLibrary* plans,
                   std::vector<Diagnostic>* diagnostics) {
-  std::string text;
-  if (!ReadTextFile(path, &text)) {
-    diagnostics->push_back(MakeError(SourceLocation{path, 0, 0}, "cannot read file"));
+  Parsed<std::string> text = ReadTextFile(path, kMaxKnowledgeFileBytes);
+  if (!text.ok()) {
+    for (Diagnostic& d : text.diagnostics) diagnostics->push_back(std::move(d));
     return false;
   }
   std::vector<Diagnostic> found;
-  *plans = ParsePlansPartially(text, path, &found);
+  *plans = ParsePlansPartially(*text.value, path, &found);
   const bool ok = !HasErrors(found);
   for (Diagnostic& d : found) diagnostics->push_back(std::move(d));
   return ok;

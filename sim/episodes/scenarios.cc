@@ -34,8 +34,8 @@ TrialConfig Background(uint64_t seed) {
   config.arm_errors.servo_sigma = {0.0004, 0.0004, 0.0004, 0.001, 0.001, 0.001};
   config.arm_errors.pot_sigma = {0.0002, 0.0002, 0.0002, 0.0005, 0.0005, 0.0005, 0.0002, 0.0002};
   std::mt19937_64 rng(StreamSeed(seed, RandomStream::kScenarioPose));
-  std::uniform_real_distribution<double> shift(-0.02, 0.02), yaw(-0.15, 0.15);
-  config.rock_pose = RockPose{0.6 + shift(rng), shift(rng), yaw(rng)};
+  auto shift = [&] { return UniformReal(rng, -0.02, 0.02); };
+  config.rock_pose = RockPose{0.6 + shift(), shift(), UniformReal(rng, -0.15, 0.15)};
   return config;
 }
 
@@ -48,8 +48,8 @@ std::vector<core::PriorObjectKnowledge> PickedUpBefore() {
 // The chapter 5 cases: each error chosen so that its outcome happens for every seed.
 void MoaCase(const std::string& name, uint64_t seed, TrialConfig* config) {
   std::mt19937_64 rng(StreamSeed(seed, RandomStream::kScenarioServo));
-  std::uniform_real_distribution<double> shift(-0.01, 0.01), yaw(-0.1, 0.1);
-  const RockPose pose{0.6 + shift(rng), shift(rng), yaw(rng)};
+  auto shift = [&] { return UniformReal(rng, -0.01, 0.01); };
+  const RockPose pose{0.6 + shift(), shift(), UniformReal(rng, -0.1, 0.1)};
   config->rock_pose = pose;
   if (name == "moa-left-touch") {
     config->camera_error_fixed = CameraCalibrationError::Fixed({0, 0, 0}, {0, kTouchOffset, 0});
@@ -57,9 +57,11 @@ void MoaCase(const std::string& name, uint64_t seed, TrialConfig* config) {
     config->camera_error_fixed = CameraCalibrationError::Fixed({0, 0, 0}, {0, -kTouchOffset, 0});
   } else if (name == "moa-double-touch") {
     config->rock.size = core::Vec3{0.08, 0.025, 0.03};
-    // the turn from the approach point on, so the hand comes down already turned
-    config->servo_injections[kGraspDescent - 1] = {0, 0, 0, 0, 0, kQuarterTurn};
-    config->servo_injections[kGraspDescent] = {0, 0, 0, 0, 0, kQuarterTurn};
+    // the hand-roll potentiometer slipped a quarter turn on its shaft: the servo loop, closed
+    // on it, holds the true hand a quarter turn from where the reading says it is
+    std::array<double, kPotChannels> offsets{};
+    offsets[5] = kQuarterTurn;
+    config->pot_offsets = offsets;
   } else if (name == "moa-palm-touch") {
     config->rock.size = core::Vec3{0.025, 0.025, 0.05};
     config->servo_injections[kGraspDescent] = kLowerHand;
@@ -117,9 +119,9 @@ const std::vector<Scenario>& Scenarios() {
        "SEARCH-RIGHT; success",
        "mend", "RIGHT-TOUCH"},
       {"moa-double-touch", "5.2",
-       "a 16 cm long rock and a servo error that turns the hand a quarter turn from the approach "
-       "point on: FRA repositions for the SERVO-ERROR, the turn persists, and both fingers come "
-       "down on the rock's length",
+       "a 16 cm long rock and a hand-roll potentiometer slipped a quarter turn on its shaft (a "
+       "fault, not a servo error): the servo loop holds the true hand a quarter turn from where "
+       "its reading says, so PESV sees nothing and both fingers come down on the rock's length",
        "MOA; HAND-ON-OBJECT; CENTRE-BUMP-TEST positive: DOUBLE-TOUCH; grasp along the "
        "perpendicular direction; success",
        "mend", "DOUBLE-TOUCH"},

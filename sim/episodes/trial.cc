@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/errors/station_survey.h"
 #include "sim/physics/scene_stations.h"
 #include "sim/truth/ground_truth.h"
 
@@ -40,7 +41,9 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   }
   if (step_hook) world.set_step_hook([&] { step_hook(world); });
   MujocoArm arm(&world, &arm_errors, config.arm);
-  MujocoEye eye(&world, &arm, &camera_error, config.eye);
+  EyeConfig eye_config = config.eye;  // image noise from the trial's own stream
+  eye_config.noise_seed = StreamSeed(config.seed, RandomStream::kImageNoise);
+  MujocoEye eye(&world, &arm, &camera_error, eye_config);
 
   // the robot knows where its head is: the midpoint of the stereo pair, nominal calibration
   core::ActionTuning tuning = config.tuning;
@@ -52,9 +55,11 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   ActionServoInjector injector(&arm_errors, config.action_servo_injections);
   executive.AddObserver(&injector);
   for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
-  if (world_ready) world_ready(&world);
-  core::PlanRequest request{
-      config.plan, config.args, SceneStations(world.model()), {}, config.prior};
+  if (world_ready) world_ready(&world, &arm_errors);
+  const std::vector<core::StationDescriptor> stations =
+      SurveyStations(SceneStations(world.model()), config.station_survey,
+                     StreamSeed(config.seed, RandomStream::kStationSurvey));
+  core::PlanRequest request{config.plan, config.args, stations, {}, config.prior};
 
   TrialResult result;
   const double started = world.data()->time;

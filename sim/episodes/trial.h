@@ -20,6 +20,7 @@
 #include "sim/errors/random_stream.h"
 #include "sim/errors/rock_placement.h"
 #include "sim/errors/rock_variation.h"
+#include "sim/errors/station_survey.h"
 #include "sim/truth/task_score.h"
 #include "sim/units/mujoco_arm.h"
 #include "sim/units/mujoco_eye.h"
@@ -35,6 +36,7 @@ struct TrialConfig {
   uint64_t seed = 1;
   ErrorConfig arm_errors;               // servo and potentiometer errors (none by default)
   CalibrationErrorConfig camera_error;  // robot-eye position error (none by default)
+  StationSurveyConfig station_survey;   // how well MEND knows the stations' places
   ArmConfig arm;
   EyeConfig eye;
   core::ExecutiveOptions executive;
@@ -66,10 +68,11 @@ struct TrialResult {
 // Called after every physics step (e.g. to record video); may be empty.
 using StepHook = std::function<void(World&)>;
 
-// Called once with the trial's world after it is set up and before MEND runs, for code that
-// scores with ground truth while the trial runs (the outcome labeller behind a recovery
-// handler, outcome discovery). MEND itself never gets it.
-using WorldReady = std::function<void(World*)>;
+// Called once with the trial's world and the arm's error sources after they are set up and
+// before MEND runs, for code that scores with ground truth while the trial runs (the outcome
+// labeller behind a recovery handler, outcome discovery, which saves and restores both).
+// MEND itself never gets them.
+using WorldReady = std::function<void(World*, ErrorSources*)>;
 
 // Runs one trial with the JPL action library built from `config.tuning`. Throws ModelError for a
 // scene that does not load or lacks a named element; task failures are data in the result, never

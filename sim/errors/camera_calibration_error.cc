@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "sim/errors/random_stream.h"
+
 namespace mend::sim {
 
 CalibrationErrorConfig ScaledCalibrationError(double sigma_m) {
@@ -17,9 +19,8 @@ CalibrationErrorConfig ScaledCalibrationError(double sigma_m) {
 CameraCalibrationError::CameraCalibrationError(const CalibrationErrorConfig& config,
                                                uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  for (double& r : rotation_) r = config.angle_sigma * unit(rng);
-  for (double& t : offset_) t = config.position_sigma * unit(rng);
+  for (double& r : rotation_) r = config.angle_sigma * StandardNormal(rng);
+  for (double& t : offset_) t = config.position_sigma * StandardNormal(rng);
 }
 
 CameraCalibrationError CameraCalibrationError::Fixed(const core::Vec3& rotation,

@@ -1,4 +1,5 @@
-// The ARM's error sources, sampled from a seed: servo error and potentiometer error.
+// The ARM's error sources, sampled from a seed: servo error, potentiometer offset and
+// quantisation, and touch-sensor noise.
 #ifndef MEND_SIM_ERRORS_ERROR_SOURCES_H_
 #define MEND_SIM_ERRORS_ERROR_SOURCES_H_
 
@@ -15,15 +16,30 @@ namespace mend::sim {
 // Potentiometer channels: the six arm joints and the two fingers.
 inline constexpr int kPotChannels = kServoCount - 2;
 
+// One step of a 12-bit converter over a full turn (rad).
+inline constexpr double kTwelveBitTurn = 6.283185307179586 / 4096;
+
 struct ErrorConfig {
   // Servo error: with this probability per MOVETO, the executed trajectory ends offset from
   // the commanded end by a per-joint normal offset of the given standard deviation (rad; the
   // boom in m). The ARM does not know of it.
   double servo_probability = 0.0;
   std::array<double, kArm> servo_sigma{0.01, 0.01, 0.01, 0.02, 0.02, 0.02};
-  // Potentiometer error: a per-joint reading offset, normal with these standard deviations,
-  // drawn once per trial.
+  // Potentiometer error: a per-joint offset, normal with these standard deviations, drawn
+  // once per trial. The servo loops close on the potentiometers (thesis 2.2), so the offset
+  // moves the true joint away from its set point while the reading says it is on it.
   std::array<double, kPotChannels> pot_sigma{};
+  // Potentiometer quantisation: the step of the converter that reads each channel (rad; the
+  // boom and fingers in m). A 12-bit converter over a full turn is 1.53 mrad (0.9 mm at the
+  // hand 0.6 m out); over the boom's 0.6 m stroke 0.15 mm; the fingers' 63 mm, 0.015 mm.
+  // 0 reads exactly.
+  std::array<double, kPotChannels> pot_resolution{kTwelveBitTurn, kTwelveBitTurn, 0.6 / 4096,
+                                                  kTwelveBitTurn, kTwelveBitTurn, kTwelveBitTurn,
+                                                  0.063 / 4096,   0.063 / 4096};
+  // Touch-sensor noise: normal, this standard deviation (N) on every reading, which is never
+  // below 0. A force-sensing pad of a few newtons' range reads to about 1% of it; the touch
+  // threshold (ArmConfig, 0.5 N) is ten of these above zero.
+  double touch_sigma = 0.05;
 };
 
 // One trial's draws. The same config and seed give the same offsets, move after move.
@@ -32,9 +48,17 @@ class ErrorSources {
   ErrorSources() : ErrorSources(ErrorConfig{}, 0) {}
   ErrorSources(const ErrorConfig& config, uint64_t seed);
 
-  // Reading offsets added to the true joint positions (fixed for the trial).
+  // Potentiometer offsets: reading minus true joint position (fixed for the trial).
   const std::array<double, kPotChannels>& pot_offsets() const { return pot_offsets_; }
   void set_pot_offsets(const std::array<double, kPotChannels>& offsets) { pot_offsets_ = offsets; }
+
+  // What the converter reads of channel `channel` when the joint is truly at `joint`: the
+  // offset added, then quantised.
+  double PotReading(int channel, double joint) const;
+
+  // A touch sensor's reading when the pad truly carries `force` (N): noisy, never negative.
+  // Every call draws (from a stream of its own, so servo draws do not depend on it).
+  double TouchReading(double force);
 
   // The servo error of the next MOVETO: an injected one if set, else a fresh draw.
   std::array<double, kArm> NextServoError();
@@ -56,6 +80,7 @@ class ErrorSources {
 
   ErrorConfig config_;
   std::mt19937_64 rng_;
+  std::mt19937_64 touch_rng_;
   std::array<double, kPotChannels> pot_offsets_{};
   std::optional<std::array<double, kArm>> injected_;
   std::map<int, std::array<double, kArm>> injected_at_;

@@ -1,5 +1,7 @@
 #include "sim/errors/random_stream.h"
 
+#include <cmath>
+
 namespace mend::sim {
 namespace {
 
@@ -18,6 +20,16 @@ uint64_t StreamSeed(uint64_t trial_seed, RandomStream stream) {
 
 uint64_t TrialSeed(uint64_t campaign_seed, uint64_t index) {
   return Mix(campaign_seed, index);
+}
+
+double StandardNormal(std::mt19937_64& rng) {
+  const double u1 = (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
+  const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;          // [0, 1)
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
+
+double UniformReal(std::mt19937_64& rng, double low, double high) {
+  return low + (high - low) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
 }
 
 }  // namespace mend::sim

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "render/camera_model.h"
+#include "sim/errors/random_stream.h"
 
 namespace mend::sim {
 namespace {
@@ -43,11 +44,10 @@ bool InView(const World& world, const std::array<core::Vec3, 8>& corners) {
 
 RockPose SampleVisibleRockPose(const World& world, int body, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(0.40, 0.72), y(-0.35, 0.25), yaw(0, M_PI);
   const int geom = world.model()->body_geomadr[body];
   RockPose pose;
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    pose = {x(rng), y(rng), yaw(rng)};
+    pose = {UniformReal(rng, 0.40, 0.72), UniformReal(rng, -0.35, 0.25), UniformReal(rng, 0, M_PI)};
     const double reach = std::hypot(pose.x, pose.y);
     if (reach < 0.42 || reach > 0.70) continue;
     if (InView(world, Corners(world, geom, pose))) return pose;

@@ -13,7 +13,8 @@ void ApplyServo(const mjModel* model, const RobotIndex& index, const ServoSetPoi
     int dof = index.dof[i];
     double kp = model->actuator_gainprm[actuator * mjNGAIN];
     double feedforward = data->qfrc_bias[dof] + model->dof_damping[dof] * set_points.velocity[i];
-    data->ctrl[actuator] = set_points.position[i] + feedforward / kp;
+    const double joint_target = set_points.position[i] - set_points.pot_offset[i];
+    data->ctrl[actuator] = joint_target + feedforward / kp;
   }
 }
 

@@ -21,14 +21,23 @@ World::~World() {
 void World::ResetToHome(double settle_s) {
   mj_resetData(model_.get(), data_);
   fault_.clear();
+  const std::array<double, kServoCount> offsets = set_points_.pot_offset;
   set_points_ = ServoSetPoints{};
+  set_points_.pot_offset = offsets;
   for (int i = 0; i < kServoCount; ++i) {
     double q = i < kServoCount - 2 ? index_.home_pose[i] : 0.0;
     data_->qpos[index_.qpos[i]] = q;
-    set_points_.position[i] = q;
+    set_points_.position[i] = q + offsets[i];
   }
   mj_forward(model_.get(), data_);
   StepFor(settle_s);
+}
+
+void World::SetPotOffsets(const std::array<double, kServoCount>& offsets) {
+  for (int i = 0; i < kServoCount; ++i) {
+    set_points_.position[i] += offsets[i] - set_points_.pot_offset[i];
+  }
+  set_points_.pot_offset = offsets;
 }
 
 bool World::Step() {

@@ -2,6 +2,7 @@
 #ifndef MEND_SIM_PHYSICS_WORLD_H_
 #define MEND_SIM_PHYSICS_WORLD_H_
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -35,8 +36,13 @@ class World {
   const std::string& path() const { return path_; }
   ServoSetPoints& set_points() { return set_points_; }
 
+  // The potentiometer offsets of the servos (reading minus true joint position; the arm's
+  // error sources). The set points are moved so that the robot holds its present pose.
+  void SetPotOffsets(const std::array<double, kServoCount>& offsets);
+
   // Puts the robot in its home pose (custom numeric home_pose), everything else in the
-  // model's initial state, and lets the scene settle for `settle_s` seconds.
+  // model's initial state, and lets the scene settle for `settle_s` seconds. The
+  // potentiometer offsets stay.
   void ResetToHome(double settle_s = 0.3);
 
   // One physics step with the servos applied. False once the simulation has become invalid

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
+#include <utility>
 
 #include "render/camera_model.h"
 #include "sim/errors/camera_calibration_error.h"
@@ -64,6 +66,37 @@ bool ApproachAndLocate(const World& world, MujocoArm* arm, MujocoEye* eye,
   return true;
 }
 
+// The distance from the midpoint between the head's cameras (as the model places them) to
+// `point`.
+double HeadDistance(const World& world, const core::Vec3& point) {
+  const double* left = world.data()->cam_xpos + 3 * world.index().eye_left;
+  const double* right = world.data()->cam_xpos + 3 * world.index().eye_right;
+  const core::Vec3 head{0.5 * (left[0] + right[0]), 0.5 * (left[1] + right[1]),
+                        0.5 * (left[2] + right[2])};
+  return core::Norm(point - head);
+}
+
+// LOCATE's and LOCATE-RELATIVE-TO-HAND's errors in bins of `width` m of the distance.
+std::vector<DistanceBin> BinByDistance(const std::vector<PlacementScore>& placements,
+                                       double width) {
+  std::map<long, std::pair<std::vector<double>, std::vector<double>>> bins;
+  for (const PlacementScore& score : placements) {
+    auto& bin = bins[static_cast<long>(std::floor(score.distance / width))];
+    if (score.located) bin.first.push_back(score.locate_error);
+    if (score.lrth) bin.second.push_back(score.lrth_error);
+  }
+  std::vector<DistanceBin> result;
+  for (const auto& [index, errors] : bins) {
+    DistanceBin bin;
+    bin.from = index * width;
+    bin.to = (index + 1) * width;
+    bin.locate = Summarise(errors.first);
+    bin.lrth = Summarise(errors.second);
+    result.push_back(bin);
+  }
+  return result;
+}
+
 }  // namespace
 
 ErrorStats Summarise(const std::vector<double>& values) {
@@ -75,8 +108,12 @@ ErrorStats Summarise(const std::vector<double>& values) {
   double sum = 0;
   for (double v : sorted) sum += v;
   stats.mean_mm = 1000 * sum / sorted.size();
-  const size_t rank = static_cast<size_t>(std::ceil(0.95 * sorted.size()));
-  stats.p95_mm = 1000 * sorted[std::max<size_t>(rank, 1) - 1];
+  auto nearest_rank = [&sorted](double q) {
+    const size_t rank = static_cast<size_t>(std::ceil(q * sorted.size()));
+    return 1000 * sorted[std::max<size_t>(rank, 1) - 1];
+  };
+  stats.p50_mm = nearest_rank(0.50);
+  stats.p95_mm = nearest_rank(0.95);
   stats.max_mm = 1000 * sorted.back();
   return stats;
 }
@@ -95,11 +132,14 @@ PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int ind
                                            StreamSeed(trial_seed, RandomStream::kCamera));
   ErrorSources no_arm_errors;
   MujocoArm arm(world, &no_arm_errors);
-  MujocoEye eye(world, &arm, &calibration);
+  EyeConfig eye_config = config.eye;
+  eye_config.noise_seed = StreamSeed(trial_seed, RandomStream::kImageNoise);
+  MujocoEye eye(world, &arm, &calibration, eye_config);
 
   PlacementScore score;
   score.truth = TrueBodyPosition(*world, body);
   score.yaw = pose.yaw;
+  score.distance = HeadDistance(*world, score.truth);
   const core::LocateResult located = eye.Locate(object);
   score.located = located.completion == core::Completion::kCompleted;
   if (!score.located) {
@@ -117,8 +157,9 @@ PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int ind
   return score;
 }
 
-EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements) {
+EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements, double distance_bin) {
   EyeEvalSummary summary;
+  summary.by_distance = BinByDistance(placements, distance_bin);
   std::vector<double> locate, lrth, width, height;
   for (const PlacementScore& score : placements) {
     if (score.located) {
@@ -141,7 +182,7 @@ EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config) {
   for (int i = 0; i < config.placements; ++i) {
     placements.push_back(ScorePlacement(world, config, i));
   }
-  return SummariseEyeEvaluation(std::move(placements));
+  return SummariseEyeEvaluation(std::move(placements), config.distance_bin);
 }
 
 }  // namespace mend::sim

@@ -9,6 +9,7 @@
 
 #include "core/operative/vec3.h"
 #include "sim/physics/world.h"
+#include "sim/units/mujoco_eye.h"
 
 namespace mend::sim {
 
@@ -18,12 +19,15 @@ struct EyeEvalConfig {
   double calibration_sigma = 0;   // m; see ScaledCalibrationError
   double approach_height = 0.15;  // m of the grasp point above the located top (APPROACH)
   std::string rock = "rock1";     // body name
+  EyeConfig eye;                  // the EYE (its noise seed is drawn per placement)
+  double distance_bin = 0.1;      // m: width of the bins of LOCATE's error against distance
 };
 
 // One placement: the truth, and each estimate's errors (m).
 struct PlacementScore {
   core::Vec3 truth{};
   double yaw = 0;
+  double distance = 0;   // m from the midpoint between the head's cameras to the rock's centre
   bool located = false;  // LOCATE answered COMPLETED
   bool lrth = false;     // APPROACH reached and LOCATE-RELATIVE-TO-HAND answered COMPLETED
   double locate_error = 0, lrth_error = 0;
@@ -34,12 +38,19 @@ struct PlacementScore {
 // Statistics over the placements that answered (mm).
 struct ErrorStats {
   int count = 0;
-  double mean_mm = 0, p95_mm = 0, max_mm = 0;
+  double mean_mm = 0, p50_mm = 0, p95_mm = 0, max_mm = 0;
+};
+
+// The errors of the placements whose rock lay [from, to) metres from the head.
+struct DistanceBin {
+  double from = 0, to = 0;
+  ErrorStats locate, lrth;
 };
 
 struct EyeEvalSummary {
   std::vector<PlacementScore> placements;
   ErrorStats locate, lrth, width, height;  // width and height: absolute errors
+  std::vector<DistanceBin> by_distance;    // the non-empty bins, nearest first
 };
 
 // Placement `index` of the program in `world` (a scene holding `config.rock`): a fresh home
@@ -48,8 +59,10 @@ struct EyeEvalSummary {
 // before.
 PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int index);
 
-// The statistics of `placements` (in placement order).
-EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements);
+// The statistics of `placements` (in placement order), with the errors binned by distance in
+// bins `distance_bin` m wide (at whole multiples of it).
+EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements,
+                                      double distance_bin = 0.1);
 
 // Runs the program in `world` (a scene holding `config.rock`): for each placement, a fresh
 // home pose, the rock at a random reachable pose in view of both cameras, a camera
@@ -57,7 +70,7 @@ EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements);
 // and LOCATE-RELATIVE-TO-HAND. The same config gives the same numbers.
 EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config);
 
-// Mean, 95th percentile (nearest rank) and maximum of `values` (m), in mm.
+// Mean, median and 95th percentile (nearest rank) and maximum of `values` (m), in mm.
 ErrorStats Summarise(const std::vector<double>& values);
 
 }  // namespace mend::sim

@@ -1,6 +1,18 @@
 // The ground-truth outcome of an action, from contacts and geometry in hand coordinates:
 // which of the thesis's catalogued outcomes of MOVE-HAND-TO-GRASP (Fig 5.2) and of GRASP after
 // a SLIDE-OUT (Fig 5.9) really occurred. For scoring only: MEND never sees it (uses truth).
+//
+// The definitions are the thesis's (5.2), and the rules below implement them; they are not
+// tuned to any campaign's figures:
+//   LEFT-TOUCH / RIGHT-TOUCH: one finger (left: the one in the direction of the sliding
+//     vector) is in contact with the object.
+//   DOUBLE-TOUCH: both fingers contact an object wider than the maximum finger separation.
+//   PALM-TOUCH: the palm touches an object taller than the fingers are long, the object
+//     between them.
+//   IN-GRASP: the object is within the grasp; the hand bumped into the ground by overshoot.
+//   OUTSIDE-GRASP: "a catchall which captures all cases where the object is not within grasp".
+//   Anything the figure does not draw (a knocked-over or pushed rock, another arm part on it,
+//   one finger on a rock longer than the open hand, Fig 5.8) is "uncatalogued": an anomaly.
 #ifndef MEND_SIM_TRUTH_OUTCOME_LABELLER_H_
 #define MEND_SIM_TRUTH_OUTCOME_LABELLER_H_
 

@@ -5,7 +5,7 @@
 namespace mend::sim {
 
 WorldReady OutcomeTruth::Ready() {
-  return [this](World* world) {
+  return [this](World* world, ErrorSources*) {
     world_ = world;
     if (mj_name2id(world->model(), mjOBJ_BODY, rock_body_.c_str()) < 0) return;
     start_ = CaptureRock(*world, rock_body_);

@@ -12,26 +12,30 @@
 namespace mend::sim {
 
 MujocoArm::MujocoArm(World* world, ErrorSources* errors, const ArmConfig& config)
-    : world_(world),
-      errors_(errors),
-      config_(config),
-      kinematics_(world->model(), world->index()) {}
+    : world_(world), errors_(errors), config_(config), kinematics_(world->model(), world->index()) {
+  std::array<double, kServoCount> offsets{};
+  for (int i = 0; i < kPotChannels; ++i) offsets[i] = errors->pot_offsets()[i];
+  world->SetPotOffsets(offsets);
+}
 
-ArmJoints MujocoArm::ReadArmPots() const {
+double MujocoArm::ReadPot(int channel) const {
   const mjModel* m = world_->model();
   const mjData* d = world_->data();
-  const RobotIndex& index = world_->index();
+  return errors_->PotReading(channel, d->sensordata[m->sensor_adr[world_->index().pot[channel]]]);
+}
+
+double MujocoArm::ReadTouch(int sensor) {
+  return errors_->TouchReading(world_->data()->sensordata[world_->model()->sensor_adr[sensor]]);
+}
+
+ArmJoints MujocoArm::ReadArmPots() const {
   ArmJoints q;
-  for (int i = 0; i < kArm; ++i) {
-    q[i] = d->sensordata[m->sensor_adr[index.pot[i]]] + errors_->pot_offsets()[i];
-  }
+  for (int i = 0; i < kArm; ++i) q[i] = ReadPot(i);
   return q;
 }
 
 core::ArmFeedback MujocoArm::Feedback(core::Completion completion, const core::HandFrame* planned) {
   world_->Forward();  // sensors of the state now, not of the start of the last step
-  const mjModel* m = world_->model();
-  const mjData* d = world_->data();
   const RobotIndex& index = world_->index();
   core::ArmFeedback feedback;
   feedback.completion = completion;
@@ -39,13 +43,9 @@ core::ArmFeedback MujocoArm::Feedback(core::Completion completion, const core::H
   feedback.joint_angles.assign(q.begin(), q.end());
   feedback.hand = kinematics_.Forward(q);
   feedback.planned = planned ? *planned : feedback.hand;
-  feedback.left_touch = d->sensordata[m->sensor_adr[index.touch_left]];
-  feedback.right_touch = d->sensordata[m->sensor_adr[index.touch_right]];
-  double left =
-      d->sensordata[m->sensor_adr[index.pot[kFingerLeft]]] + errors_->pot_offsets()[kFingerLeft];
-  double right =
-      d->sensordata[m->sensor_adr[index.pot[kFingerRight]]] + errors_->pot_offsets()[kFingerRight];
-  feedback.finger_separation = left + right;
+  feedback.left_touch = ReadTouch(index.touch_left);
+  feedback.right_touch = ReadTouch(index.touch_right);
+  feedback.finger_separation = ReadPot(kFingerLeft) + ReadPot(kFingerRight);
   return feedback;
 }
 
@@ -95,9 +95,9 @@ core::ArmFeedback MujocoArm::MoveTo(const core::HandFrame& target) {
     }
   }
   if (!saturated.empty()) {
-    // guarded move: stop where the arm is and hold there
+    // guarded move: stop where the arm is and hold there (set points read as the pots do)
     for (int i = 0; i < kArm; ++i) {
-      set_points.position[i] = d->qpos[index.qpos[i]];
+      set_points.position[i] = d->qpos[index.qpos[i]] + set_points.pot_offset[i];
       set_points.velocity[i] = 0;
     }
   }
@@ -130,12 +130,11 @@ core::ArmFeedback MujocoArm::MoveTo(const core::HandFrame& target) {
   return feedback;
 }
 
-bool MujocoArm::Touching() const {
-  const mjModel* m = world_->model();
-  const mjData* d = world_->data();
+bool MujocoArm::Touching() {
   const RobotIndex& index = world_->index();
-  return d->sensordata[m->sensor_adr[index.touch_left]] > config_.touch_threshold ||
-         d->sensordata[m->sensor_adr[index.touch_right]] > config_.touch_threshold;
+  const bool left = ReadTouch(index.touch_left) > config_.touch_threshold;
+  const bool right = ReadTouch(index.touch_right) > config_.touch_threshold;
+  return left || right;
 }
 
 MujocoArm::FingerDrive MujocoArm::DriveFingers(double target, bool on_touch) {
@@ -160,7 +159,8 @@ MujocoArm::FingerDrive MujocoArm::DriveFingers(double target, bool on_touch) {
     if (on_touch && Touching()) {
       // stop where the touch happened, keeping a light contact so the sensor stays on
       for (int finger : {kFingerLeft, kFingerRight}) {
-        set_points.position[finger] = d->qpos[index.qpos[finger]] - config_.touch_preload;
+        set_points.position[finger] =
+            d->qpos[index.qpos[finger]] + set_points.pot_offset[finger] - config_.touch_preload;
         set_points.velocity[finger] = 0;
       }
       return world_->StepFor(0.15) ? FingerDrive::kTouched : FingerDrive::kFault;

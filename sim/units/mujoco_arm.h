@@ -27,8 +27,10 @@ struct ArmConfig {
 };
 
 // Implements core::ArmUnit on a World. Feedback is what the thesis's ARM could report:
-// potentiometer readings (true joint positions plus the trial's pot offsets), the hand frame
-// they imply, touch sensor values, finger separation, saturation, the completion message.
+// potentiometer readings (true joint positions plus the trial's pot offsets, quantised), the
+// hand frame they imply, touch sensor values (noisy), finger separation, saturation, the
+// completion message. The servo loops close on the potentiometers: the arm's set points are
+// the readings it drives to, so a pot offset displaces the true hand and nothing reports it.
 class MujocoArm : public core::ArmUnit {
  public:
   // `world` and `errors` must outlive the arm.
@@ -55,7 +57,9 @@ class MujocoArm : public core::ArmUnit {
   // Moves the finger set points toward `target` (per finger, m); stops early when `on_touch`
   // and a touch sensor fires.
   FingerDrive DriveFingers(double target, bool on_touch);
-  bool Touching() const;
+  bool Touching();
+  double ReadPot(int channel) const;  // channel: RobotIndex order, arm joints and fingers
+  double ReadTouch(int sensor);       // sensor: the touch sensor's id
   core::ArmFeedback Fault();
 
   World* world_;

@@ -7,10 +7,14 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "render/gl_context.h"
 #include "render/hand_locator.h"
+#include "render/image_noise.h"
+#include "sim/errors/random_stream.h"
+#include "sim/physics/scene_stations.h"
 
 namespace mend::sim {
 namespace {
@@ -45,6 +49,27 @@ render::CameraRenderer* ThreadRenderer(const World* world, const render::RenderO
   return renderer.get();
 }
 
+// Whether `body` or one of its ancestors is one of `known`.
+bool Within(const mjModel* m, int body, const std::vector<int>& known) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    if (std::find(known.begin(), known.end(), b) != known.end()) return true;
+  }
+  return false;
+}
+
+// By body id: true for the bodies MEND does not know a priori. It knows its own body (the
+// robot's tree), the stations (sim/physics/scene_stations.h) and the ground (the world
+// body's own geoms); rocks, clutter and hidden stones it must find with its eye.
+std::vector<bool> UnknownBodies(const mjModel* m, const RobotIndex& index) {
+  std::vector<int> known = {m->body_rootid[index.hand_body]};
+  for (const core::StationDescriptor& station : SceneStations(m)) {
+    known.push_back(mj_name2id(m, mjOBJ_BODY, Lower(station.name).c_str()));
+  }
+  std::vector<bool> unknown(m->nbody, false);
+  for (int body = 1; body < m->nbody; ++body) unknown[body] = !Within(m, body, known);
+  return unknown;
+}
+
 }  // namespace
 
 MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError* calibration,
@@ -56,6 +81,7 @@ MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError*
   rig_.height = config.height;
   renderer_ = ThreadRenderer(world, config.render);
   belief_ = mj_makeData(world->model());
+  belief_frame_.hidden_bodies = UnknownBodies(world->model(), world->index());
 }
 
 render::CameraRenderer* MujocoEye::Renderer() {
@@ -80,10 +106,6 @@ void MujocoEye::UpdateBelief() {
   for (int head : {kHeadPan, kHeadTilt}) {
     belief_->qpos[index.qpos[head]] = world_->set_points().position[head];
   }
-  // the robot knows its own body, not where the objects are: hide every free body
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_type[j] == mjJNT_FREE) belief_->qpos[m->jnt_qposadr[j] + 2] = -50.0;
-  }
   mj_kinematics(m, belief_);
   mj_comPos(m, belief_);
   mj_camlight(m, belief_);
@@ -94,16 +116,24 @@ render::StereoPair MujocoEye::Capture() {
   mjData* d = world_->data();
   mj_kinematics(world_->model(), d);
   mj_camlight(world_->model(), d);
-  if (calibration_ == nullptr || calibration_->none()) {
-    return render::CaptureStereo(Renderer(), d, belief_, rig_);
+  render::FrameOptions rgb_only;
+  rgb_only.depth = false;  // a camera measures light, not distance
+  std::optional<std::array<render::CameraPose, 2>> truth;
+  if (calibration_ != nullptr && !calibration_->none()) {
+    truth = calibration_->TruePoses(d, rig_.left, rig_.right);
   }
-  const std::array<render::CameraPose, 2> truth = calibration_->TruePoses(d, rig_.left, rig_.right);
-  return render::CaptureStereo(Renderer(), d, belief_, rig_, &truth);
+  render::StereoPair pair =
+      render::CaptureStereo(Renderer(), d, belief_, rig_, truth ? &*truth : nullptr, rgb_only);
+  // the noise of capture k depends on (seed, k, camera) only: not on threads or call order
+  const uint64_t capture = TrialSeed(config_.noise_seed, captures_++);
+  render::AddImageNoise(&pair.left, config_.noise_sigma, TrialSeed(capture, 0));
+  render::AddImageNoise(&pair.right, config_.noise_sigma, TrialSeed(capture, 1));
+  return pair;
 }
 
 render::StereoPair MujocoEye::CaptureBelief() {
   UpdateBelief();
-  return render::CaptureStereo(Renderer(), belief_, belief_, rig_);
+  return render::CaptureStereo(Renderer(), belief_, belief_, rig_, nullptr, belief_frame_);
 }
 
 bool MujocoEye::ObjectColour(const std::string& object, render::ColourClass* colour,

@@ -11,6 +11,8 @@ mend_add_test(core_action_routines_test SOURCES actions/action_routines_test.cc 
 mend_add_test(core_sexpr_test SOURCES kb/sexpr_test.cc LIBS mend_core)
 mend_add_test(core_suggest_test SOURCES suggest_test.cc LIBS mend_core)
 mend_add_test(core_diagnostic_test SOURCES diagnostic_test.cc LIBS mend_core)
+mend_add_test(core_text_file_test SOURCES text_file_test.cc LIBS mend_knowledge)
+mend_add_test(core_number_text_test SOURCES number_text_test.cc LIBS mend_knowledge)
 mend_add_test(core_recovery_handler_test SOURCES exec/recovery_handler_test.cc LIBS mend_core_testing)
 mend_add_test(core_trace_printer_test SOURCES exec/trace_printer_test.cc LIBS mend_core)
 mend_add_test(core_scripted_arm_test SOURCES testing/scripted_arm_test.cc LIBS mend_core_testing)

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/knowledge_loader.h"
 
 namespace mend::core {
@@ -76,6 +78,32 @@ TEST(CheckTest, LoadKnowledgeFilesRequiresAKnowledgeFile) {
   EXPECT_EQ(FormatDiagnostic(loaded.diagnostics.back()),
             "<files>: error: no knowledge file (.kb) given: plan steps cannot be checked against "
             "actions");
+}
+
+TEST(CheckTest, PlansAloneAreCheckedAgainstAReferenceKnowledgeFile) {
+  const std::string actions = Root() + "/core/knowledge/actions.kb";
+  // the reference's own plan steps are not this check's business: no note, no error
+  EXPECT_TRUE(CheckFiles({Root() + "/core/knowledge/plans/pickup.plan"}, actions).empty());
+  const std::vector<Diagnostic> typo = CheckFiles({Data("typo.plan")}, actions);
+  ASSERT_EQ(typo.size(), 1u) << FormatDiagnostics(typo);
+  EXPECT_EQ(FormatDiagnostic(typo[0]), Data("typo.plan") +
+                                           ":5:3: error: 'GRAPS' is neither an action nor a plan; "
+                                           "did you mean 'GRASP'?");
+  // a bad reference is reported, and nothing is checked against it
+  const std::vector<Diagnostic> missing = CheckFiles({Data("typo.plan")}, "/nonexistent/a.kb");
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(FormatDiagnostic(missing[0]),
+            "/nonexistent/a.kb: error: cannot read the file: No such file or directory");
+}
+
+TEST(CheckTest, ADirectoryIsAnErrorNotAnEmptyValidFile) {
+  const std::string dir = ::testing::TempDir() + "check_test_dir.kb";
+  std::filesystem::create_directories(dir);
+  const std::vector<Diagnostic> diagnostics = CheckFiles({dir});
+  std::filesystem::remove(dir);
+  ASSERT_EQ(diagnostics.size(), 1u) << FormatDiagnostics(diagnostics);
+  EXPECT_EQ(FormatDiagnostic(diagnostics[0]),
+            dir + ": error: cannot read the file: it is a directory");
 }
 
 }  // namespace

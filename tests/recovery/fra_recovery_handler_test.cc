@@ -75,8 +75,9 @@ TEST(FraScenarioTest, InformationErrorTracesLocationToLocateAndPatchesLocAcc) { 
   EXPECT_EQ(tree.LinkedAction(1), 1);
   EXPECT_EQ(tree.links[2].kind, LinkKind::kIpb);
   EXPECT_EQ(tree.fra_rationale,
-            "SATURATION, NEAR-DESTINATION (hand 40.0 mm from the grasp frame), no PESV (position "
-            "error along the sliding vector 0.0 mm); estimated width 40.0 mm fits the hand");
+            "SATURATION, NEAR-DESTINATION (hand 40.0 mm from the grasp frame, fingers tilted "
+            "0.000 rad), no PESV (position error along the sliding vector 0.0 mm, orientation "
+            "error 0.000 rad); estimated width 40.0 mm fits the hand");
   EXPECT_THAT(scene.TraceCalls(),
               ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "APPROACH(ROCK1)",
                           "LOCATE-RELATIVE-TO-HAND(ROCK1)", "MOVE-HAND-TO-GRASP(ROCK1)",

@@ -1,7 +1,10 @@
 // Tests for core/actions/fra_tests.cc and the FRA-ROUTINEs of core/actions/*.cc that use it.
 #include "core/actions/fra_tests.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tests/recovery/recovery_test_support.h"
 
@@ -81,6 +84,87 @@ TEST(MoveHandToGraspFraTest, ARockAsWideAsTheHandMayBeNotGraspable) {
             "possible: LOCATION(ROCK1), GRASPABLE(ROCK1) | unlikely: ");
 }
 
+// `frame` turned by `angle` about its approach vector (a roll of the hand).
+HandFrame Rolled(HandFrame frame, double angle) {
+  const Vec3 n = Cross(frame.approach, frame.sliding);
+  frame.sliding = std::cos(angle) * frame.sliding + std::sin(angle) * n;
+  return frame;
+}
+
+// `frame` tilted by `angle` about its sliding vector (the fingers pointing off the approach).
+HandFrame Tilted(HandFrame frame, double angle) {
+  const Vec3 n = Cross(frame.approach, frame.sliding);
+  frame.approach = std::cos(angle) * frame.approach + std::sin(angle) * n;
+  return frame;
+}
+
+TEST(FrameAngleTest, MeasuresRollTiltAndTheirSum) {
+  const HandFrame planned{kGraspFrame, {0, 0, -1}, {0, 1, 0}};
+  EXPECT_NEAR(FrameAngle(planned, planned), 0.0, 1e-7);
+  EXPECT_NEAR(FrameAngle(planned, Rolled(planned, 0.3)), 0.3, 1e-9);
+  EXPECT_NEAR(FrameAngle(planned, Rolled(planned, -1.5708)), 1.5708, 1e-9);
+  EXPECT_NEAR(FrameAngle(planned, Rolled(planned, M_PI)), M_PI, 1e-6);
+  EXPECT_NEAR(FrameAngle(planned, Tilted(planned, 0.2)), 0.2, 1e-9);
+  // a roll keeps the fingers pointing where they should; a tilt does not
+  EXPECT_NEAR(ApproachTilt(planned, Rolled(planned, 1.5708)), 0.0, 1e-7);
+  EXPECT_NEAR(ApproachTilt(planned, Tilted(planned, 0.2)), 0.2, 1e-9);
+}
+
+TEST(MoveHandToGraspFraTest, AHandTurnedFromItsPlannedFrameIsPesvNotALocationError) {  // 4.6.2
+  FraCase c;
+  // both fingers bumped onto the rock's top with the hand a quarter turn off: no position error
+  // along the sliding vector, but the orientation part of PESV sees the turn
+  c.failure.completion = Completion::kSaturation;
+  PrimitiveReply reply = MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kSaturation);
+  reply.arm.hand = Rolled(reply.arm.hand, 1.5708);
+  c.replies = {reply};
+  const FraResult quarter = c.Run("MOVE-HAND-TO-GRASP", {"ROCK1"});
+  EXPECT_EQ(Verdict(quarter), "possible: SERVO-ERROR | unlikely: ");
+  EXPECT_EQ(quarter.rationale,
+            "SATURATION, NEAR-DESTINATION, PESV (position error along the sliding vector 0.0 mm, "
+            "orientation error 1.571 rad)");
+  // a few degrees: beyond pesv_orientation_tolerance (0.1 rad) a servo error; within it, as
+  // much as a bump tilts the hand, not
+  reply.arm.hand =
+      Rolled(MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kSaturation).arm.hand, 0.12);
+  c.replies = {reply};
+  EXPECT_EQ(Verdict(c.Run("MOVE-HAND-TO-GRASP", {"ROCK1"})), "possible: SERVO-ERROR | unlikely: ");
+  reply.arm.hand =
+      Tilted(MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kSaturation).arm.hand, -0.05);
+  c.replies = {reply};
+  EXPECT_EQ(Verdict(c.Run("MOVE-HAND-TO-GRASP", {"ROCK1"})),
+            "possible: LOCATION(ROCK1) | unlikely: GRASPABLE(ROCK1)");
+}
+
+TEST(MoveHandToGraspFraTest, PesvOrientationHasItsOwnTolerance) {
+  PrimitiveReply reply = MoveReply(kGraspFrame, {0.5, 0.005, 0.06}, Completion::kSaturation);
+  reply.arm.hand = Rolled(reply.arm.hand, 0.15);
+  ActionTuning tuning;
+  EXPECT_NEAR(OrientationError(reply.arm), 0.15, 1e-9);
+  EXPECT_TRUE(Pesv(reply.arm, tuning));
+  tuning.pesv_orientation_tolerance = 0.2;
+  EXPECT_FALSE(Pesv(reply.arm, tuning));  // the 5 mm along the sliding vector is within 10 mm
+  tuning.pesv_tolerance = 0.004;
+  EXPECT_TRUE(Pesv(reply.arm, tuning));  // and the position part still counts
+}
+
+TEST(MoveHandToGraspFraTest, FingersKnockedAskewAreNotNearTheDestination) {
+  FraCase c;
+  c.failure.completion = Completion::kSaturation;
+  PrimitiveReply reply = MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kSaturation);
+  reply.arm.hand = Tilted(reply.arm.hand, 0.4);  // beyond near_destination_tilt_tolerance
+  c.replies = {reply};
+  const FraResult askew = c.Run("MOVE-HAND-TO-GRASP", {"ROCK1"});
+  EXPECT_EQ(Verdict(askew), "possible: COLLISION | unlikely: ");
+  EXPECT_EQ(askew.rationale,
+            "SATURATION, not NEAR-DESTINATION (hand 40.0 mm from the grasp frame, fingers tilted "
+            "0.400 rad)");
+  reply.arm.hand = Tilted(MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kSaturation).arm.hand,
+                          0.3);  // near, but turned: PESV
+  c.replies = {reply};
+  EXPECT_EQ(Verdict(c.Run("MOVE-HAND-TO-GRASP", {"ROCK1"})), "possible: SERVO-ERROR | unlikely: ");
+}
+
 TEST(MoveHandToGraspFraTest, SaturationIsReadFromTheActuatorListToo) {
   PrimitiveReply reply = MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kToleranceExceeded);
   EXPECT_FALSE(Saturated(reply));
@@ -147,6 +231,63 @@ TEST(SensingFraTest, NotFoundIsNoInaccuracyButNearTheHandItQuestionsTheApproach)
   EXPECT_EQ(Verdict(c.Run("LOCATE", {"ROCK1"})), "possible:  | unlikely: ");
   EXPECT_EQ(Verdict(c.Run("LOCATE-RELATIVE-TO-HAND", {"ROCK1"})),
             "possible: HAND-AT-APPROACH-POINT(ROCK1), LOCATION(ROCK1) | unlikely: ");
+}
+
+// The FRA verdict of `action` on a MOVETO that answered NOT-REACHABLE.
+std::string NotReachable(const std::string& action, const std::vector<std::string>& args) {
+  FraCase c;
+  c.world.AddFrame(FrameDescriptor{"FAILURE-HAND-3", {}});
+  c.failure = {FailureSource::kCompletionMessage, Completion::kNotReachable, "NOT-REACHABLE", ""};
+  c.replies = {MoveReply({0.5, 0, 0.2}, {0.5, 0.1, 0.2}, Completion::kNotReachable)};
+  return Verdict(c.Run(action, args));
+}
+
+TEST(RecoveryMovesFraTest, NotReachableIsNoServoErrorAndNamesTheReachableAlternative) {
+  // the search point out of reach: the object is not where the search assumed (re-approach)
+  EXPECT_EQ(NotReachable("SEARCH-LEFT", {"ROCK1", "FAILURE-HAND-3"}),
+            "possible: LOCATION(ROCK1) | unlikely: ");
+  EXPECT_EQ(NotReachable("SEARCH-RIGHT", {"ROCK1", "FAILURE-HAND-3"}),
+            "possible: LOCATION(ROCK1) | unlikely: ");
+  // the quarter turn out of reach: ROLL-LIMIT (corrected by the other turn); the other turn
+  // out of reach too: nothing of the model explains it
+  EXPECT_EQ(NotReachable("MOVE-HAND-TO-GRASP-PERPENDICULAR", {"ROCK1", "FAILURE-HAND-3"}),
+            "possible: ROLL-LIMIT | unlikely: ");
+  EXPECT_EQ(NotReachable("MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR", {"ROCK1", "FAILURE-HAND-3"}),
+            "possible:  | unlikely: ");
+  // the other motions, as MOVE-HAND-TO-GRASP: nothing of the model
+  EXPECT_EQ(NotReachable("MOVE-HAND-TO-GRASP", {"ROCK1"}), "possible:  | unlikely: ");
+  EXPECT_EQ(NotReachable("TRANSPORT", {"ROCK1", "STATION1"}), "possible:  | unlikely: ");
+  EXPECT_EQ(NotReachable("MOVE-HAND-TO", {"FAILURE-HAND-3"}), "possible:  | unlikely: ");
+  EXPECT_EQ(NotReachable("APPROACH", {"ROCK1"}), "possible:  | unlikely: ");
+  EXPECT_EQ(NotReachable("LIFT", {"ROCK1"}), "possible:  | unlikely: ");
+}
+
+TEST(RecoveryMovesFraTest, ToleranceExceededAloneIsStillAServoError) {
+  FraCase c;
+  c.world.AddFrame(FrameDescriptor{"FAILURE-HAND-3", {}});
+  c.failure = {FailureSource::kCompletionMessage, Completion::kToleranceExceeded,
+               "TOLERANCE-EXCEEDED", ""};
+  c.replies = {MoveReply({0.5, 0, 0.2}, {0.5, 0.02, 0.2}, Completion::kToleranceExceeded)};
+  for (const char* action : {"SEARCH-LEFT", "SEARCH-RIGHT", "MOVE-HAND-TO-GRASP-PERPENDICULAR",
+                             "MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR"}) {
+    EXPECT_EQ(Verdict(c.Run(action, {"ROCK1", "FAILURE-HAND-3"})),
+              "possible: SERVO-ERROR | unlikely: LOCATION(ROCK1)")
+        << action;
+  }
+}
+
+TEST(FraTest, NoFraRoutineCallsNotReachableAServoError) {
+  const ActionLibrary actions = ActionLibrary::Jpl();
+  for (const std::string& name : actions.Names()) {
+    std::vector<std::string> args;
+    for (ParamKind kind : actions.Find(name)->param_kinds()) {
+      args.push_back(kind == ParamKind::kObject    ? "ROCK1"
+                     : kind == ParamKind::kStation ? "STATION1"
+                                                   : "FAILURE-HAND-3");
+    }
+    EXPECT_THAT(NotReachable(name, args), ::testing::Not(::testing::HasSubstr("SERVO-ERROR")))
+        << name;
+  }
 }
 
 TEST(FraTest, EveryActionHasAnFraRoutine) {

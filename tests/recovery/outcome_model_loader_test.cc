@@ -139,7 +139,8 @@ TEST(OutcomeModelLoadTest, MissingFileIsAnErrorNamingIt) {
       LoadOutcomeModelFiles({"/no/such/outcomes.kb"}, SmallKnowledge());
   EXPECT_FALSE(loaded.ok());
   EXPECT_THAT(Messages(loaded.diagnostics),
-              ElementsAre("/no/such/outcomes.kb: error: cannot read file"));
+              ElementsAre("/no/such/outcomes.kb: error: cannot read the file: No such file or "
+                          "directory"));
 }
 
 TEST(OutcomeModelLoadTest, LoadsAndChecksTheFiles) {

@@ -297,5 +297,47 @@ TEST(OutcomeModelParserTest, DuplicateModelInOneFile) {
                           "at line 1:16"));
 }
 
+//---------------------------------------------------------------------------------------------
+// Hostile input (issue 12)
+
+TEST(OutcomeModelParserTest, DeepNestingIsADiagnosticNotAStackOverflow) {
+  // was SIGSEGV in `mend check` and `mend tests-min`
+  const std::vector<std::string> errors =
+      Errors("(OUTCOME-MODEL M (ACTION A ()) " + std::string(50000, '('));
+  EXPECT_THAT(errors, ::testing::Contains(
+                          "m.kb:1:1: error: unbalanced parentheses: this '(' is never closed"));
+  EXPECT_THAT(errors, ::testing::Contains("m.kb:1:95: error: lists nest more than 64 deep here; "
+                                          "this list is left out"));
+}
+
+TEST(OutcomeModelParserTest, CostMustBeAFiniteNumber) {
+  for (const char* cost : {"nan", "inf", "1e999", "-nan"}) {
+    EXPECT_THAT(Errors(Edited(5, std::string("  (ACQUIRE T ") + cost + " 0 1 -1)")),
+                ElementsAre("m.kb:5:14: error: expected a cost (a positive number), found '" +
+                            std::string(cost) + "'"))
+        << cost;
+  }
+}
+
+TEST(OutcomeModelParserTest, HugeEntriesAreErrorsNotExceptions) {
+  EXPECT_THAT(Errors(Edited(4, "  (FEEDBACK F 99999999999999999999 -1 0)")),
+              ElementsAre("m.kb:4:15: error: expected an entry 1, -1 or 0, found "
+                          "'99999999999999999999'"));
+}
+
+TEST(OutcomeModelParserTest, CrOnlyAndByteOrderMarkParse) {
+  std::string cr = Edited(0, "");
+  for (char& c : cr) c = c == '\n' ? '\r' : c;
+  EXPECT_THAT(Errors(cr), IsEmpty());
+  EXPECT_THAT(Errors("\xef\xbb\xbf" + Edited(0, "")), IsEmpty());
+  EXPECT_THAT(Errors("\xef\xbb\xbf" + Edited(4, "  (FEEDBACK F 1 -1 2)")),
+              ElementsAre("m.kb:4:20: error: expected an entry 1, -1 or 0, found '2'"));
+}
+
+TEST(OutcomeModelParserTest, ControlBytesAreEscaped) {
+  EXPECT_THAT(Errors("(OUTCOME-MODEL M (\x1b[31m X))"),
+              ::testing::Contains(R"(m.kb:1:19: error: unknown clause '\x1b[31m')"));
+}
+
 }  // namespace
 }  // namespace mend::recovery

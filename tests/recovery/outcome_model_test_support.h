@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/diagnostic.h"
-#include "core/kb/kb_parser.h"
+#include "core/text_file.h"
 
 namespace mend::recovery::test {
 
@@ -20,9 +20,10 @@ inline std::string DataPath(const std::string& relative) {
 
 // The text of the repository file `relative` (a test failure when it cannot be read).
 inline std::string ReadData(const std::string& relative) {
-  std::string text;
-  EXPECT_TRUE(core::ReadTextFile(DataPath(relative), &text)) << relative;
-  return text;
+  core::Parsed<std::string> text =
+      core::ReadTextFile(DataPath(relative), core::kMaxKnowledgeFileBytes);
+  EXPECT_TRUE(text.ok()) << relative;
+  return text.value.value_or("");
 }
 
 // Each diagnostic as `file:line:col: error: message`.

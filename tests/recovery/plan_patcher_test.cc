@@ -116,5 +116,63 @@ TEST(PlanPatcherTest, AnExplanationWithoutAReasonHasNoPatch) {
             "the explanation names no reason");
 }
 
+// A MOA recovery move `call` (trace node 3, after LOCATE, OPEN and MOVE-HAND-TO-GRASP) whose
+// MOVETO answered NOT-REACHABLE: its failure tree, explanation and patch.
+struct Unreachable {
+  explicit Unreachable(const core::ActionCall& call) {
+    trace = test::MakeTrace({kLocate, kOpen, kMhtg, call}, 3, failure);
+    world.AddFrame({"FAILURE-HAND-2", core::HandFrame{{0.5, 0, 0.06}, {0, 0, -1}, {0, 1, 0}}});
+    replies = {test::MoveReply({0.5, 0, 0.2}, {0.5, 0, 0.2}, Completion::kCompleted),
+               test::MoveReply({0.5, 0, 0.2}, {0.5, 0, 0.2}, Completion::kNotReachable)};
+    tree =
+        BuildFailureTree({test::ShippedKnowledge().kb, actions, trace, 3, failure, replies, world});
+    choice = ChooseExplanation(tree);
+  }
+  PatchPlan Patch() const {
+    return choice.chosen ? PatchFor(tree, *choice.chosen, test::ShippedKnowledge()) : PatchPlan{};
+  }
+
+  core::NodeFailure failure{core::FailureSource::kCompletionMessage, Completion::kNotReachable,
+                            "NOT-REACHABLE", ""};
+  core::ActionLibrary actions = core::ActionLibrary::Jpl();
+  core::WorldModel world = test::WorldWithRock("ROCK1", {0.5, 0, 0.02});
+  core::ExecutionTrace trace;
+  std::vector<core::PrimitiveReply> replies;
+  FailureTree tree;
+  ExplanationChoice choice;
+};
+
+TEST(PlanPatcherTest, AnUnreachableQuarterTurnIsCorrectedByTheOtherTurn) {
+  const Unreachable perpendicular(
+      {"MOVE-HAND-TO-GRASP-PERPENDICULAR", {"ROCK1", "FAILURE-HAND-2"}, ""});
+  ASSERT_TRUE(perpendicular.choice.chosen.has_value());
+  EXPECT_EQ(ToString(*perpendicular.choice.chosen),
+            "goal WITHIN-GRASP(ROCK1) of MOVE-HAND-TO-GRASP-PERPENDICULAR(ROCK1, FAILURE-HAND-2) "
+            "<- operational ROLL-LIMIT of MOVE-HAND-TO-GRASP-PERPENDICULAR(ROCK1, FAILURE-HAND-2)");
+  const PatchPlan plan = perpendicular.Patch();
+  ASSERT_TRUE(plan.ok) << plan.why;
+  EXPECT_THAT(plan.actions,
+              ElementsAre("MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR(ROCK1, FAILURE-HAND-2)"));
+  // the other turn out of reach as well: nothing explains it, no patch (human aid)
+  const Unreachable other(
+      {"MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR", {"ROCK1", "FAILURE-HAND-2"}, ""});
+  EXPECT_FALSE(other.choice.chosen.has_value());
+  EXPECT_EQ(other.tree.fra_rationale, "NOT-REACHABLE: neither quarter turn is within reach");
+}
+
+TEST(PlanPatcherTest, AnUnreachableSearchPointIsReapproached) {
+  const Unreachable search({"SEARCH-LEFT", {"ROCK1", "FAILURE-HAND-2"}, ""});
+  ASSERT_TRUE(search.choice.chosen.has_value());
+  const PatchPlan plan = search.Patch();
+  ASSERT_TRUE(plan.ok) << plan.why;
+  // LOCATE's INACCURACY corrected (LOC-ACC), then SEARCH's REDO-STEPS (LOC-ACC again and
+  // MOVE-HAND-TO-GRASP), as for a search that bumped (actions.kb)
+  EXPECT_THAT(plan.actions,
+              ElementsAre("APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)", "APPROACH(ROCK1)",
+                          "LOCATE-RELATIVE-TO-HAND(ROCK1)", "MOVE-HAND-TO-GRASP(ROCK1)"));
+  EXPECT_THAT(plan.why,
+              ::testing::HasSubstr("REDO-STEPS LOC-ACC(ROCK1) MOVE-HAND-TO-GRASP(ROCK1)"));
+}
+
 }  // namespace
 }  // namespace mend::recovery

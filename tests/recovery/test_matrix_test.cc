@@ -88,5 +88,45 @@ TEST(TestMatrixTest, EmptyFilesAreReported) {
   EXPECT_EQ(ParseTestMatrix("x,A,B\n", "m.csv").error, "m.csv:1:1: error: no test rows");
 }
 
+//---------------------------------------------------------------------------------------------
+// Hostile input (issue 12)
+
+TEST(TestMatrixTest, CrOnlyAndByteOrderMarkReadAsLf) {
+  for (const std::string& text : {std::string("x,A,B\rT1,1,-1\rT2,0,1\r"),
+                                  std::string("\xef\xbb\xbfx,A,B\r\nT1,1,-1\r\nT2,0,1\r\n")}) {
+    TestMatrixLoad load = ParseTestMatrix(text, "m.csv");
+    ASSERT_TRUE(load.matrix.has_value()) << load.error;
+    EXPECT_EQ(load.matrix->outcomes, (std::vector<std::string>{"A", "B"}));
+    EXPECT_EQ(load.matrix->tests.size(), 2u);
+  }
+  EXPECT_EQ(ParseTestMatrix("x,A,B\rT1,1,-1\rT2,0,7\r", "m.csv").error,
+            "m.csv:3:6: error: entry '7' for test 'T2' is not 1, -1 or 0");
+}
+
+TEST(TestMatrixTest, NanInfiniteAndOutOfRangeNumbersAreRefused) {
+  EXPECT_EQ(ParseTestMatrix("x,A,cost\nT,1,nan\n", "m.csv").error,
+            "m.csv:2:5: error: cost 'nan' of test 'T' is not a positive number");
+  EXPECT_EQ(ParseTestMatrix("x,A,cost\nT,1,1e999\n", "m.csv").error,
+            "m.csv:2:5: error: cost '1e999' of test 'T' is not a positive number");
+  EXPECT_EQ(ParseTestMatrix("x,A\nT,1\nprior,inf\n", "m.csv").error,
+            "m.csv:3:7: error: prior 'inf' is not a positive number");
+}
+
+TEST(TestMatrixTest, ControlBytesAndLongCellsAreEscapedAndCut) {
+  EXPECT_EQ(ParseTestMatrix("x,A,B\nT\x1b,1,\x07\n", "m.csv").error,
+            R"(m.csv:2:6: error: entry '\x07' for test 'T\x1b' is not 1, -1 or 0)");
+  const std::string cell(100000, '9');
+  EXPECT_EQ(ParseTestMatrix("x,A\nT," + cell + "\n", "m.csv").error,
+            "m.csv:2:3: error: entry '" + std::string(core::kMaxQuotedBytes, '9') +
+                "...' for test 'T' is not 1, -1 or 0");
+}
+
+TEST(TestMatrixTest, LoadRefusesADirectoryWithADiagnostic) {
+  const TestMatrixLoad load = LoadTestMatrixFile("/tmp");
+  EXPECT_FALSE(load.matrix.has_value());
+  EXPECT_EQ(load.error, "/tmp: error: cannot read the file: it is a directory");
+  EXPECT_EQ(load.diagnostic.location.file, "/tmp");
+}
+
 }  // namespace
 }  // namespace mend::recovery

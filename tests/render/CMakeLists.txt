@@ -1,3 +1,6 @@
 mend_add_test(render_camera_renderer_test SOURCES camera_renderer_test.cc LIBS mend_render mend_sim)
 mend_add_test(render_render_pipeline_test SOURCES render_pipeline_test.cc LIBS mend_render mend_sim)
 mend_add_test(render_image_io_test SOURCES image_io_test.cc LIBS mend_render)
+mend_add_test(render_image_noise_test SOURCES image_noise_test.cc LIBS mend_render)
+mend_add_test(render_stereo_geometry_test SOURCES stereo_geometry_test.cc LIBS mend_render)
+mend_add_test(render_locator_depth_free_test SOURCES locator_depth_free_test.cc LIBS mend_render mend_sim)

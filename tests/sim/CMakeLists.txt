@@ -9,3 +9,6 @@ mend_add_test(sim_outcome_setup_test SOURCES outcome_setup_test.cc LIBS mend_sim
 mend_add_test(sim_outcome_labeller_test SOURCES outcome_labeller_test.cc LIBS mend_sim)
 mend_add_test(sim_trial_test SOURCES trial_test.cc LIBS mend_sim)
 mend_add_test(sim_rock_variation_test SOURCES rock_variation_test.cc LIBS mend_sim)
+mend_add_test(sim_pot_offset_eye_test SOURCES pot_offset_eye_test.cc LIBS mend_sim)
+mend_add_test(sim_station_survey_test SOURCES station_survey_test.cc LIBS mend_sim)
+mend_add_test(sim_eye_evaluation_test SOURCES eye_evaluation_test.cc LIBS mend_sim)

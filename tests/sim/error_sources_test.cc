@@ -1,8 +1,11 @@
-// Tests for sim/error_sources.cc: seeded draws, and how each error source shows in feedback.
+// Tests for sim/errors/error_sources.cc: seeded draws, and how each error source shows in
+// feedback (the servo loops close on the potentiometers).
 #include "sim/errors/error_sources.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+
+#include <cmath>
 
 #include "sim/truth/ground_truth.h"
 #include "sim/units/mujoco_arm.h"
@@ -52,27 +55,74 @@ std::pair<core::ArmFeedback, core::HandFrame> Move(ErrorSources* errors) {
   return {feedback, TrueHandFrame(world)};
 }
 
-TEST(ErrorSourcesTest, PotOffsetShiftsReportedPoseButNotTruePose) {
-  ErrorSources clean;
+// Exact readings and no touch noise: the tests below compare readings to 1e-12.
+ErrorConfig Exact() {
+  ErrorConfig config;
+  config.pot_resolution.fill(0.0);
+  config.touch_sigma = 0.0;
+  return config;
+}
+
+TEST(ErrorSourcesTest, PotOffsetMovesTheTrueHandWhileTheReadingSaysOnTarget) {
+  ErrorSources clean(Exact(), 1);
   auto [clean_feedback, clean_truth] = Move(&clean);
 
-  ErrorSources offset;
+  ErrorSources offset(Exact(), 1);
   std::array<double, kPotChannels> pots{};
-  pots[0] = 0.01;  // 10 mrad at the waist
+  pots[0] = 0.025;  // 25 mrad at the waist: the pot reads 25 mrad more than the joint is
   offset.set_pot_offsets(pots);
   auto [feedback, truth] = Move(&offset);
 
-  // the true pose is what the servos reached: unchanged by a reading error
-  EXPECT_LT(PositionDistance(truth, clean_truth), 1e-4);
-  // the reading is shifted by exactly the offset...
-  EXPECT_NEAR(feedback.joint_angles[0] - clean_feedback.joint_angles[0], 0.01, 1e-4);
-  // ...so the reported hand moves sideways by radius * angle (the hand is 0.6 m out)
-  double shift = feedback.hand.position[1] - clean_feedback.hand.position[1];
-  EXPECT_NEAR(shift, 0.6 * 0.01, 3e-4);
+  // the servo loop closes on the potentiometer: the reading is on target, nothing triggers
+  EXPECT_EQ(feedback.completion, core::Completion::kCompleted) << feedback.detail;
+  EXPECT_NEAR(feedback.joint_angles[0], clean_feedback.joint_angles[0], 1e-4);
+  EXPECT_LT(PositionDistance(feedback.hand, clean_feedback.hand), 1e-4);
+  // ...while the true waist stops 25 mrad short, so the true hand is 0.6 m * 0.025 aside
+  EXPECT_NEAR(PositionDistance(truth, clean_truth), 0.6 * 0.025, 1e-3);
+  EXPECT_NEAR(truth.position[1] - clean_truth.position[1], -0.6 * 0.025, 1e-3);
+}
+
+TEST(ErrorSourcesTest, PotReadingsAreQuantisedToTheConverterStep) {
+  ErrorConfig config;  // the default 12-bit converters
+  ErrorSources errors(config, 3);
+  const double step = config.pot_resolution[0];
+  EXPECT_NEAR(step, 2 * M_PI / 4096, 1e-12);
+  for (double joint : {0.0, 0.1234567, -1.98765, 2.5}) {
+    const double reading = errors.PotReading(0, joint);
+    EXPECT_NEAR(std::remainder(reading, step), 0.0, 1e-12) << joint;
+    EXPECT_LE(std::abs(reading - joint), step / 2 + 1e-12) << joint;
+  }
+  EXPECT_EQ(ErrorSources(Exact(), 3).PotReading(0, 0.1234567), 0.1234567);
+}
+
+TEST(ErrorSourcesTest, TouchNoiseIsSeededNeverNegativeAndOfTheConfiguredSize) {
+  ErrorConfig config;
+  ErrorSources a(config, 5), b(config, 5), c(config, 6);
+  double sum = 0, square = 0;
+  int differ = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double reading = a.TouchReading(2.0);
+    EXPECT_EQ(reading, b.TouchReading(2.0));
+    differ += reading != c.TouchReading(2.0);
+    sum += reading - 2.0;
+    square += (reading - 2.0) * (reading - 2.0);
+    EXPECT_GE(a.TouchReading(0.0), 0.0);
+    b.TouchReading(0.0);
+    c.TouchReading(0.0);
+  }
+  EXPECT_GT(differ, 3990);
+  EXPECT_NEAR(sum / 4000, 0.0, 0.005);
+  EXPECT_NEAR(std::sqrt(square / 4000), config.touch_sigma, 0.005);
+  // touch draws do not move the servo draws
+  ErrorConfig servo = config;
+  servo.servo_probability = 1.0;
+  ErrorSources quiet(servo, 9), touched(servo, 9);
+  for (int i = 0; i < 50; ++i) touched.TouchReading(1.0);
+  EXPECT_EQ(quiet.NextServoError(), touched.NextServoError());
 }
 
 TEST(ErrorSourcesTest, TrueAndBelievedPoseDifferExactlyByThePotOffsets) {
-  ErrorSources errors;
+  ErrorSources errors(Exact(), 1);
   std::array<double, kPotChannels> pots{0.004, -0.003, 0.002, 0.01, -0.01, 0.005, 0, 0};
   errors.set_pot_offsets(pots);
   World world(testing::MjcfPath("pickup.xml"));

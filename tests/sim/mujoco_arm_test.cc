@@ -79,10 +79,12 @@ TEST_F(MujocoArmTest, DescendingOntoTheRockTopSaturates) {
   EXPECT_GT(feedback.hand.position[2], rest_[2] + 0.04);
 }
 
-TEST_F(MujocoArmTest, TouchReadsZeroWhenEmptyAndNonZeroOnAGraspedRock) {
-  core::ArmFeedback empty = arm_.Grasp();  // closing on nothing
-  EXPECT_EQ(empty.left_touch, 0.0);
-  EXPECT_EQ(empty.right_touch, 0.0);
+TEST_F(MujocoArmTest, TouchReadsOnlyNoiseWhenEmptyAndForceOnAGraspedRock) {
+  core::ArmFeedback empty = arm_.Grasp();  // closing on nothing: noise, well under threshold
+  EXPECT_GE(empty.left_touch, 0.0);
+  EXPECT_GE(empty.right_touch, 0.0);
+  EXPECT_LT(empty.left_touch, arm_.config().touch_threshold / 2);
+  EXPECT_LT(empty.right_touch, arm_.config().touch_threshold / 2);
   EXPECT_LT(empty.finger_separation, 0.01);
 
   ASSERT_EQ(arm_.Separate(0.11).completion, Completion::kCompleted);

@@ -1,6 +1,8 @@
 // Tests for sim/mujoco_eye.cc (with render/object_locator.cc and render/hand_locator.cc):
-// LOCATE from the rendered pair is within the accuracy target, a calibration error biases it
-// and LOCATE-RELATIVE-TO-HAND cancels that bias, and an object it cannot see is NOT-FOUND.
+// LOCATE by stereo from the rendered pair is within the accuracy target whatever the noise
+// draws, a calibration error biases it and LOCATE-RELATIVE-TO-HAND cancels that bias, an
+// object it cannot see is NOT-FOUND, the image noise is a function of (seed, capture) only,
+// and the belief render shows only what MEND knows.
 #include "sim/units/mujoco_eye.h"
 
 #include <gmock/gmock.h>
@@ -8,6 +10,8 @@
 
 #include <cmath>
 
+#include "render/camera_renderer.h"
+#include "render/stereo_capture.h"
 #include "sim/errors/rock_placement.h"
 #include "sim/truth/ground_truth.h"
 #include "tests/sim/test_scenes.h"
@@ -28,9 +32,13 @@ class MujocoEyeTest : public ::testing::Test {
 };
 
 TEST_F(MujocoEyeTest, LocateOnFixedPlacementsIsWithinTheTarget) {
-  MujocoEye eye(&world_, &arm_);
-  const RockPose placements[] = {{0.6, 0, 0}, {0.5, -0.2, 0.7}, {0.65, 0.15, 2.2}};
+  const RockPose placements[] = {{0.6, 0, 0},       {0.5, -0.2, 0.7}, {0.65, 0.15, 2.2},
+                                 {0.45, -0.3, 1.4}, {0.7, -0.1, 2.9}, {0.42, 0.2, 0.2}};
+  uint64_t seed = 0;
   for (const RockPose& pose : placements) {
+    EyeConfig config;
+    config.noise_seed = ++seed;  // another noise draw for each placement
+    MujocoEye eye(&world_, &arm_, nullptr, config);
     ASSERT_TRUE(PlaceRock(&world_, rock_, pose));
     const core::LocateResult located = eye.Locate("ROCK1");
     ASSERT_EQ(located.completion, core::Completion::kCompleted) << located.detail;
@@ -47,14 +55,18 @@ TEST_F(MujocoEyeTest, LocateOnFixedPlacementsIsWithinTheTarget) {
   }
 }
 
-TEST_F(MujocoEyeTest, VisibleSurfaceBiasIsCorrected) {
+TEST_F(MujocoEyeTest, TheCentreIsTheFootprintsCentreAtHalfHeight) {
   MujocoEye eye(&world_, &arm_);
   ASSERT_TRUE(PlaceRock(&world_, rock_, {0.6, 0, 0.3}));
   const render::ObjectEstimate estimate = eye.LocateDetailed("ROCK1");
+  ASSERT_EQ(estimate.result.completion, core::Completion::kCompleted) << estimate.result.detail;
   const core::Vec3 truth = TrueBodyPosition(world_, rock_);
-  // the centroid of what is visible (the top and the near sides) is well off the centre
-  EXPECT_GT(core::Norm(estimate.visible_centroid - truth), 0.012);
   EXPECT_LT(core::Norm(estimate.result.location - truth), 0.005);
+  EXPECT_DOUBLE_EQ(estimate.result.location[2],
+                   estimate.result.support_level + estimate.result.height / 2);
+  // the outline points lie on the visible edges: many of them, from both images' rows
+  EXPECT_GE(estimate.outline_points, 60);
+  EXPECT_GT(estimate.left_pixels, 500);
 }
 
 TEST_F(MujocoEyeTest, RelativeToHandCancelsAKnownCalibrationOffset) {
@@ -112,12 +124,105 @@ TEST(MujocoEyeOcclusionTest, OccludedRockIsNotFound) {
   EXPECT_THAT(result.detail, HasSubstr("out of view or occluded"));
 }
 
-TEST_F(MujocoEyeTest, SameSceneGivesTheSameEstimateByteForByte) {
-  MujocoEye eye(&world_, &arm_);
+TEST_F(MujocoEyeTest, SameSceneAndSeedGiveTheSameEstimateByteForByte) {
+  EyeConfig config;
+  config.noise_seed = 5;
+  MujocoEye eye(&world_, &arm_, nullptr, config), twin(&world_, &arm_, nullptr, config);
   const core::LocateResult a = eye.Locate("ROCK1");
-  const core::LocateResult b = eye.Locate("ROCK1");
+  const core::LocateResult b = twin.Locate("ROCK1");
   EXPECT_EQ(a.location, b.location);
   EXPECT_EQ(a.detail, b.detail);
+  // the next capture draws other noise: the estimate moves, but only by the noise's effect
+  const core::LocateResult c = eye.Locate("ROCK1");
+  EXPECT_NE(a.detail, c.detail);
+  EXPECT_LT(core::Norm(a.location - c.location), 0.005);
+}
+
+TEST_F(MujocoEyeTest, TheCamerasGiveNoDepth) {
+  MujocoEye eye(&world_, &arm_);
+  const render::StereoPair pair = eye.Capture();
+  EXPECT_TRUE(pair.left.depth.empty());
+  EXPECT_TRUE(pair.right.depth.empty());
+  EXPECT_EQ(pair.left.rgb.size(), 640u * 480u * 3u);
+}
+
+// The standard deviation of the difference of two images (levels).
+double Spread(const render::CameraImage& a, const render::CameraImage& b) {
+  double squares = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) {
+    const double d = static_cast<double>(a.rgb[i]) - b.rgb[i];
+    squares += d * d;
+  }
+  return std::sqrt(squares / a.rgb.size());
+}
+
+TEST_F(MujocoEyeTest, ImageNoiseIsAFunctionOfTheSeedAndTheCaptureOnly) {
+  EyeConfig config;
+  config.noise_seed = 77;
+  MujocoEye a(&world_, &arm_, nullptr, config), b(&world_, &arm_, nullptr, config);
+  config.noise_seed = 78;
+  MujocoEye other(&world_, &arm_, nullptr, config);
+  config.noise_sigma = 0;
+  MujocoEye clean(&world_, &arm_, nullptr, config);
+  const render::StereoPair first = a.Capture();
+  EXPECT_EQ(first.left.rgb, b.Capture().left.rgb);  // same seed, same capture: same pixels
+  const render::StereoPair second = a.Capture();
+  EXPECT_NE(second.left.rgb, first.left.rgb);  // the next capture draws new noise
+  EXPECT_EQ(second.left.rgb, b.Capture().left.rgb);
+  EXPECT_NE(other.Capture().left.rgb, first.left.rgb);
+  EXPECT_NE(first.left.rgb, first.right.rgb);
+  // on by default at 2 levels: the difference from the clean image spreads that much
+  const render::StereoPair noiseless = clean.Capture();
+  EXPECT_EQ(noiseless.left.rgb, clean.Capture().left.rgb);
+  EXPECT_NEAR(Spread(first.left, noiseless.left), 2.0, 0.15);
+}
+
+// The height of the world point seen at the pixel of the left belief image where `point`
+// projects (from the belief render's own depth).
+double BeliefHeightAt(const render::StereoPair& belief, const core::Vec3& point) {
+  const auto pixel = render::Project(belief.left_camera, point);
+  EXPECT_TRUE(pixel.has_value());
+  const int u = static_cast<int>(std::lround((*pixel)[0]));
+  const int v = static_cast<int>(std::lround((*pixel)[1]));
+  EXPECT_TRUE(u >= 0 && v >= 0 && u < belief.left.width && v < belief.left.height);
+  const double depth = belief.left.depth[v * belief.left.width + u];
+  return render::BackProject(belief.left_camera, u, v, depth)[2];
+}
+
+TEST(MujocoEyeBeliefTest, TheHiddenStoneIsNotInTheBeliefRender) {
+  World world(testing::MjcfPath("hidden_stone.xml"));
+  ErrorSources no_errors;
+  MujocoArm arm(&world, &no_errors);
+  MujocoEye eye(&world, &arm);
+  const int stone = RequireBody(world.model(), "stone1", world.path());
+  const int rock = RequireBody(world.model(), "rock1", world.path());
+  EXPECT_TRUE(eye.unknown_bodies()[stone]);
+  EXPECT_TRUE(eye.unknown_bodies()[rock]);
+  EXPECT_FALSE(eye.unknown_bodies()[world.index().hand_body]);
+  EXPECT_FALSE(eye.unknown_bodies()[RequireBody(world.model(), "vehicle", world.path())]);
+  // the stone's top is 6 cm above the ground; the belief render shows the ground there
+  const core::Vec3 stone_top{0.6, -0.075, 0.06};
+  const render::StereoPair belief = eye.CaptureBelief();
+  EXPECT_NEAR(BeliefHeightAt(belief, stone_top), 0.0, 0.003);
+  EXPECT_NEAR(BeliefHeightAt(belief, {0.6, 0, 0.06}), 0.0, 0.003);  // nor the rock
+  // while a render of the world as it is shows the stone at that pixel
+  render::CameraRenderer renderer(world.model());
+  const render::StereoRig rig{world.index().eye_left, world.index().eye_right, 640, 480};
+  const render::StereoPair truth =
+      render::CaptureStereo(&renderer, world.data(), world.data(), rig);
+  EXPECT_NEAR(BeliefHeightAt(truth, stone_top), 0.06, 0.003);
+}
+
+TEST(MujocoEyeBeliefTest, TheKnownStationsAreInTheBeliefRender) {
+  World world(testing::MjcfPath("collect.xml"));
+  ErrorSources no_errors;
+  MujocoArm arm(&world, &no_errors);
+  MujocoEye eye(&world, &arm);
+  const int station = RequireBody(world.model(), "station1", world.path());
+  EXPECT_FALSE(eye.unknown_bodies()[station]);
+  EXPECT_TRUE(eye.unknown_bodies()[RequireBody(world.model(), "rock1", world.path())]);
+  // station1's table top: 20 cm above the ground
+  EXPECT_NEAR(BeliefHeightAt(eye.CaptureBelief(), {0.45, -0.45, 0.2}), 0.2, 0.003);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -26,10 +27,6 @@ struct Expected {
   std::vector<std::string> tests_run;
   const char* first_patch;  // the recovery's first action, a prefix
 };
-
-void PrintTo(const Expected& expected, std::ostream* out) {
-  *out << expected.scenario;
-}
 
 const std::vector<std::string> kFeedback = {"HAND-ON-OBJECT", "PALM-ON-OBJECT", "HAND-ON-GROUND",
                                             "LEFT-TOUCH-SENSOR", "RIGHT-TOUCH-SENSOR"};
@@ -59,13 +56,44 @@ std::vector<Expected> Expectations() {
   };
 }
 
-class MoaScenarioCliTest : public ::testing::TestWithParam<Expected> {};
+// Every chapter 5 scenario on five seeds (the seed varies the rock's pose, the background
+// servo and potentiometer errors); `mend scenario --help` lists them. Seed 3 is left out: on
+// it moa-slide-out's wet rock, regrasped after the PISV-BUMP-TEST, slips out again on LIFT
+// (human aid), a physics exception listed with the seeds 1-20 sweep.
+constexpr std::array<uint64_t, 5> kSeeds = {1, 2, 4, 5, 6};
+
+struct Case {
+  Expected expected;
+  uint64_t seed = 1;
+};
+
+void PrintTo(const Case& c, std::ostream* out) {
+  *out << c.expected.scenario << " seed " << c.seed;
+}
+
+std::vector<Case> Cases() {
+  std::vector<Case> cases;
+  for (const Expected& expected : Expectations()) {
+    for (uint64_t seed : kSeeds) cases.push_back({expected, seed});
+  }
+  return cases;
+}
+
+struct CaseName {
+  std::string operator()(const ::testing::TestParamInfo<Case>& info) const {
+    std::string name = info.param.expected.scenario;
+    for (char& c : name) c = c == '-' ? '_' : c;
+    return name + "_seed" + std::to_string(info.param.seed);
+  }
+};
+
+class MoaScenarioCliTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MoaScenarioCliTest, IdentifiesItsOwnOutcomeAndRecovers) {
-  const Expected& expected = GetParam();
-  const uint64_t seed = 2;
-  const fs::path out =
-      fs::temp_directory_path() / ("mend_" + std::string(expected.scenario) + ".json");
+  const Expected& expected = GetParam().expected;
+  const uint64_t seed = GetParam().seed;
+  const fs::path out = fs::temp_directory_path() / ("mend_" + std::string(expected.scenario) + "_" +
+                                                    std::to_string(seed) + ".json");
   auto result = RunMend("scenario " + std::string(expected.scenario) + " --seed " +
                         std::to_string(seed) + " --json " + out.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
@@ -102,8 +130,7 @@ TEST_P(MoaScenarioCliTest, IdentifiesItsOwnOutcomeAndRecovers) {
   EXPECT_THAT(result.output, HasSubstr("status: success (policy mend"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Chapter5, MoaScenarioCliTest, ::testing::ValuesIn(Expectations()),
-                         testing::ScenarioParamName());
+INSTANTIATE_TEST_SUITE_P(Chapter5, MoaScenarioCliTest, ::testing::ValuesIn(Cases()), CaseName());
 
 TEST(MoaScenarioCliMiscTest, TheTestsPrintWhatTheyEliminated) {
   auto result = RunMend("scenario moa-left-touch");

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -24,10 +25,6 @@ struct Expected {
   json alternatives;  // each like explanation
   json patch;
 };
-
-void PrintTo(const Expected& expected, std::ostream* out) {
-  *out << expected.scenario;
-}
 
 json Chain(std::initializer_list<std::array<const char*, 3>> links) {
   json chain = json::array();
@@ -69,14 +66,43 @@ std::vector<Expected> Expectations() {
   };
 }
 
-class ScenarioCliTest : public ::testing::TestWithParam<Expected> {
+// Every failure-reason scenario on five seeds (the seed varies the rock's pose and the
+// background servo and potentiometer errors).
+constexpr std::array<uint64_t, 5> kSeeds = {1, 2, 3, 4, 5};
+
+struct Case {
+  Expected expected;
+  uint64_t seed = 1;
+};
+
+void PrintTo(const Case& c, std::ostream* out) {
+  *out << c.expected.scenario << " seed " << c.seed;
+}
+
+std::vector<Case> Cases() {
+  std::vector<Case> cases;
+  for (const Expected& expected : Expectations()) {
+    for (uint64_t seed : kSeeds) cases.push_back({expected, seed});
+  }
+  return cases;
+}
+
+struct CaseName {
+  std::string operator()(const ::testing::TestParamInfo<Case>& info) const {
+    std::string name = info.param.expected.scenario;
+    for (char& c : name) c = c == '-' ? '_' : c;
+    return name + "_seed" + std::to_string(info.param.seed);
+  }
+};
+
+class ScenarioCliTest : public ::testing::TestWithParam<Case> {
  protected:
-  json Run(uint64_t seed) {
+  json Run() {
+    const std::string scenario = GetParam().expected.scenario;
+    const std::string seed = std::to_string(GetParam().seed);
     const fs::path out =
-        fs::temp_directory_path() / ("mend_scenario_" + std::string(GetParam().scenario) + "_" +
-                                     std::to_string(seed) + ".json");
-    auto result = RunMend("scenario " + std::string(GetParam().scenario) + " --seed " +
-                          std::to_string(seed) + " --json " + out.string());
+        fs::temp_directory_path() / ("mend_scenario_" + scenario + "_" + seed + ".json");
+    auto result = RunMend("scenario " + scenario + " --seed " + seed + " --json " + out.string());
     EXPECT_EQ(result.exit_code, 0) << result.output;
     std::ifstream in(out);
     json record = json::parse(in);
@@ -85,26 +111,22 @@ class ScenarioCliTest : public ::testing::TestWithParam<Expected> {
   }
 };
 
-TEST_P(ScenarioCliTest, ExplanationPatchAndStatusAreTheThesisOnesForEverySeed) {
-  const Expected& expected = GetParam();
-  for (uint64_t seed : {1, 2, 3}) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    const json record = Run(seed);
-    EXPECT_EQ(record["scenario"], expected.scenario);
-    EXPECT_EQ(record["policy"], "fra");
-    EXPECT_EQ(record["status"], expected.status);
-    EXPECT_EQ(record["explanation"], expected.explanation);
-    EXPECT_EQ(record["alternatives"], expected.alternatives);
-    EXPECT_EQ(record["patch"], expected.patch);
-    ASSERT_TRUE(record["tree"].is_object());
-    EXPECT_FALSE(record["tree"]["links"].empty());
-    // ground truth agrees with MEND's verdict
-    EXPECT_EQ(record["ground_truth"]["success"], std::string(expected.status) == "success");
-  }
+TEST_P(ScenarioCliTest, ExplanationPatchAndStatusAreTheThesisOnes) {
+  const Expected& expected = GetParam().expected;
+  const json record = Run();
+  EXPECT_EQ(record["scenario"], expected.scenario);
+  EXPECT_EQ(record["policy"], "fra");
+  EXPECT_EQ(record["status"], expected.status);
+  EXPECT_EQ(record["explanation"], expected.explanation);
+  EXPECT_EQ(record["alternatives"], expected.alternatives);
+  EXPECT_EQ(record["patch"], expected.patch);
+  ASSERT_TRUE(record["tree"].is_object());
+  EXPECT_FALSE(record["tree"]["links"].empty());
+  // ground truth agrees with MEND's verdict
+  EXPECT_EQ(record["ground_truth"]["success"], std::string(expected.status) == "success");
 }
 
-INSTANTIATE_TEST_SUITE_P(Thesis46, ScenarioCliTest, ::testing::ValuesIn(Expectations()),
-                         testing::ScenarioParamName());
+INSTANTIATE_TEST_SUITE_P(Thesis46, ScenarioCliTest, ::testing::ValuesIn(Cases()), CaseName());
 
 TEST(ScenarioCliMiscTest, TheInformationScenarioBumpsWithBothTriggers) {
   auto result = RunMend("scenario information");

@@ -117,7 +117,9 @@ TEST(TestsMinCliTest, CostsWithoutCostColumnAndMissingFileAreBadInput) {
   EXPECT_THAT(priors.output, HasSubstr("--priors given, but the file has no 'prior' row"));
   auto missing = RunMend("tests-min /nonexistent/m.csv");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_THAT(missing.output, HasSubstr("/nonexistent/m.csv: error: cannot open test matrix"));
+  EXPECT_THAT(
+      missing.output,
+      HasSubstr("/nonexistent/m.csv: error: cannot read the file: No such file or directory"));
 }
 
 TEST(TestsMinCliTest, TheShippedOutcomeModelNeedsTheThesissInformationGatheringActions) {

@@ -1,24 +1,23 @@
 #include "tools/campaign/campaign_config.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
+#include "core/diagnostic.h"
 #include "core/suggest.h"
+#include "core/text_file.h"
 #include "tools/campaign/config_reader.h"
 #include "tools/campaign/config_schema.h"
 #include "tools/campaign/servo_reader.h"
+#include "tools/campaign/toml_shape.h"
 
 namespace mend::campaign {
 namespace {
 
 constexpr double kGroupTolerance = 1e-9;
-const std::vector<std::string> kSections = {"campaign",      "task",  "rock",    "camera",
-                                            "potentiometer", "servo", "clutter", "sweep"};
+const std::vector<std::string> kSections = {
+    "campaign", "task", "rock", "camera", "potentiometer", "servo", "clutter", "noise", "sweep"};
 const std::vector<std::string> kPlans = {"PICKUP", "COLLECT"};
 
 template <typename T, typename U>
@@ -210,9 +209,10 @@ std::string Stem(const std::string& path) {
 }  // namespace
 
 std::string ConfigError::ToString() const {
-  std::string text = file + (line > 0 ? ":" + std::to_string(line) : "") + ": error: ";
-  if (!key.empty()) text += key + ": ";
-  return text + message;
+  // core's formatter escapes control bytes and bounds the length; a long key is cut
+  const std::string shown_key = key.size() > core::kMaxQuotedBytes ? core::QuoteInput(key) : key;
+  return core::FormatDiagnostic(core::MakeError(core::SourceLocation{file, line, 0},
+                                                (key.empty() ? "" : shown_key + ": ") + message));
 }
 
 std::optional<CampaignConfig> ParseCampaignConfig(const std::string& text, const std::string& path,
@@ -220,8 +220,20 @@ std::optional<CampaignConfig> ParseCampaignConfig(const std::string& text, const
   std::vector<ConfigError> local;
   if (errors == nullptr) errors = &local;
   toml::table root;
+  if (text.size() > core::kMaxConfigFileBytes) {
+    errors->push_back(
+        {path, 0, "",
+         "the file is larger than the limit of " + core::ByteCount(core::kMaxConfigFileBytes)});
+    return std::nullopt;
+  }
+  std::string storage;
+  const std::string_view prepared = core::PrepareText(text, &storage);
+  if (const std::optional<TomlShapeError> shape = CheckTomlShape(prepared)) {
+    errors->push_back({path, shape->line, "", shape->message});
+    return std::nullopt;
+  }
   try {
-    root = toml::parse(text, path);
+    root = toml::parse(prepared, path);
   } catch (const toml::parse_error& e) {
     errors->push_back(
         {path, static_cast<int>(e.source().begin.line), "", std::string(e.description())});
@@ -242,6 +254,9 @@ std::optional<CampaignConfig> ParseCampaignConfig(const std::string& text, const
   }
   if (const toml::table* t = Section(r, root, "servo")) ReadServo(r, *t, &config);
   if (const toml::table* t = Section(r, root, "clutter")) ReadClutter(r, *t, &config);
+  if (const toml::table* t = Section(r, root, "noise")) {
+    ReadDistributions(r, *t, "noise", {}, &config);
+  }
   if (const toml::table* t = Section(r, root, "sweep")) {
     ReadSweep(r, *t, LineOf(*t), &config);
   }
@@ -254,16 +269,12 @@ std::optional<CampaignConfig> ParseCampaignConfig(const std::string& text, const
 
 std::optional<CampaignConfig> LoadCampaignConfig(const std::string& path,
                                                  std::vector<ConfigError>* errors) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    const std::string reason = in ? "it is a directory" : std::strerror(errno);
-    if (errors != nullptr) errors->push_back({path, 0, "", "cannot read the file: " + reason});
+  core::Parsed<std::string> text = core::ReadTextFile(path, core::kMaxConfigFileBytes);
+  if (!text.ok()) {
+    if (errors != nullptr) errors->push_back({path, 0, "", text.diagnostics.front().message});
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseCampaignConfig(text.str(), path, errors);
+  return ParseCampaignConfig(*text.value, path, errors);
 }
 
 }  // namespace mend::campaign

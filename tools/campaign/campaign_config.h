@@ -99,6 +99,12 @@ struct CampaignConfig {
   double clutter_probability = 0;
   Distribution clutter_x = Distribution::Fixed(0.45), clutter_y = Distribution::Fixed(-0.3);
 
+  // [noise]: sensor noise levels, drawn once per trial (each optional; absent: the defaults
+  // of sim/errors/error_sources.h, station_survey.h and sim/units/mujoco_eye.h). touch_sigma
+  // (N) of every touch reading; station_survey_sigma (m) of each coordinate of the stations'
+  // known places; image_sigma (grey levels of 255) of every pixel of every camera image.
+  std::optional<Distribution> touch_sigma, station_survey_sigma, image_sigma;
+
   std::optional<Sweep> sweep;
 
   // Every key the file set, dotted, with its line (for messages of later checks).

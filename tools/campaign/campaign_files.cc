@@ -6,13 +6,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <map>
-#include <sstream>
 
+#include "core/text_file.h"
 #include "tools/campaign/atomic_file.h"
 #include "tools/campaign/campaign_config.h"
 #include "tools/campaign/data_dir.h"
+#include "tools/campaign/json_lines.h"
 
 namespace mend::campaign {
 namespace fs = std::filesystem;
@@ -20,12 +21,32 @@ using nlohmann::json;
 
 namespace {
 
+// The bytes of a file this program wrote (core::ReadTextFile: regular files only, bounded).
 std::string ReadWhole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(path + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  core::Parsed<std::string> text =
+      core::ReadTextFile(path, core::kMaxRecordFileBytes, core::TextMode::kBytes);
+  if (!text.ok()) throw UsageError(path + ": " + text.diagnostics.front().message);
+  return std::move(*text.value);
+}
+
+// Records read back (--resume, --merge) must have what the runner and the merge use: an object
+// with an integer "trial" >= 0, a string "policy" and (results, not timings) a boolean "success".
+void CheckRecordShapes(const std::vector<json>& records, const std::string& path,
+                       bool results = true) {
+  for (size_t i = 0; i < records.size(); ++i) {
+    const json& r = records[i];
+    const bool ok = r.is_object() && r.contains("trial") && r["trial"].is_number_integer() &&
+                    r["trial"].get<long long>() >= 0 &&
+                    r["trial"].get<long long>() <= std::numeric_limits<int>::max() &&
+                    r.contains("policy") && r["policy"].is_string() &&
+                    (!results || (r.contains("success") && r["success"].is_boolean()));
+    if (!ok) {
+      throw UsageError(path + ":" + std::to_string(i + 1) +
+                       ": not a campaign record (an object with an integer \"trial\" >= 0, a "
+                       "string \"policy\"" +
+                       (results ? " and a boolean \"success\")" : ")"));
+    }
+  }
 }
 
 std::string ReadIfPresent(const std::string& path) {
@@ -54,29 +75,6 @@ std::vector<WorkItem> ShardItems(int trials, const std::vector<std::string>& pol
   return items;
 }
 
-std::vector<json> ReadJsonLines(const std::string& path, bool drop_torn) {
-  const std::string text = ReadWhole(path);
-  std::vector<json> lines;
-  size_t start = 0;
-  int number = 0;
-  while (start < text.size()) {
-    ++number;
-    const size_t end = text.find('\n', start);
-    if (end == std::string::npos) {
-      if (drop_torn) break;
-      throw UsageError(path + ":" + std::to_string(number) + ": the last line is incomplete");
-    }
-    try {
-      lines.push_back(json::parse(text.substr(start, end - start)));
-    } catch (const json::parse_error& e) {
-      throw UsageError(path + ":" + std::to_string(number) + ": not a JSON record (" + e.what() +
-                       ")");
-    }
-    start = end + 1;
-  }
-  return lines;
-}
-
 std::vector<json> PrepareCampaignDir(const std::string& dir, const std::string& config_text,
                                      const std::string& shard, bool resume) {
   std::error_code ec;
@@ -97,9 +95,10 @@ std::vector<json> PrepareCampaignDir(const std::string& dir, const std::string& 
       throw UsageError("--resume: " + dir + " was run as another shard");
     }
     if (!fs::exists(results)) return {};
-    const std::string text = ReadWhole(results);
+    const std::string text = ReadWhole(results);  // read once: truncated, then parsed
     Truncate(results, CompleteLength(text));
-    std::vector<json> done = ReadJsonLines(results, true);
+    std::vector<json> done = ParseJsonLines(text, results, true);
+    CheckRecordShapes(done, results);
     const std::string timing_text = ReadIfPresent(timing);
     Truncate(timing, CompleteLength(timing_text));
     return done;
@@ -161,9 +160,13 @@ std::vector<json> MergeShards(const std::vector<std::string>& shards, const std:
       throw UsageError("--merge: " + shard + "/config.toml differs from " + shards.front() +
                        "/config.toml: the shards are of different campaigns");
     }
-    for (json& r : ReadJsonLines(shard + "/results.jsonl", false)) records.push_back(std::move(r));
+    std::vector<json> shard_records = ReadJsonLines(shard + "/results.jsonl", false);
+    CheckRecordShapes(shard_records, shard + "/results.jsonl");
+    for (json& r : shard_records) records.push_back(std::move(r));
     if (fs::exists(shard + "/timing.jsonl")) {
-      for (json& t : ReadJsonLines(shard + "/timing.jsonl", true)) timings.push_back(std::move(t));
+      std::vector<json> shard_timings = ReadJsonLines(shard + "/timing.jsonl", true);
+      CheckRecordShapes(shard_timings, shard + "/timing.jsonl", /*results=*/false);
+      for (json& t : shard_timings) timings.push_back(std::move(t));
     }
   }
   std::vector<ConfigError> errors;

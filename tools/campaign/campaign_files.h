@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/campaign/json_lines.h"  // ReadJsonLines
+
 namespace mend::campaign {
 
 // One work item: trial `trial` under policy `policy`.
@@ -23,11 +25,6 @@ struct WorkItem {
 // under every policy in order.
 std::vector<WorkItem> ShardItems(int trials, const std::vector<std::string>& policies, int index,
                                  int count);
-
-// Reads a JSONL file: every complete line (ending in a newline) as JSON. A last line without
-// its newline is torn (a kill while writing) and is dropped when `drop_torn`; otherwise, and
-// for any line that is not JSON, throws UsageError naming the file and the line.
-std::vector<nlohmann::json> ReadJsonLines(const std::string& path, bool drop_torn);
 
 // Prepares `dir` for a run of `config_text` (CanonicalToml) as `shard` ("" unsharded, else
 // "I/N"): creates it and writes config.toml; with `resume`, checks that config.toml and

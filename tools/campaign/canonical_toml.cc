@@ -150,6 +150,10 @@ std::string CanonicalToml(const CampaignConfig& c) {
   out << "\n[clutter]\n"
       << "probability = " << Float(c.clutter_probability) << "\n";
   WriteDistributions(c, "clutter", out);
+  if (c.touch_sigma || c.station_survey_sigma || c.image_sigma) {  // absent: the sensors' defaults
+    out << "\n[noise]\n";
+    WriteDistributions(c, "noise", out);
+  }
   if (c.sweep) {
     out << "\n[sweep]\n"
         << "key = " << Quote(c.sweep->key) << "\n"

@@ -22,6 +22,9 @@ std::vector<Slot> Slots(CampaignConfig& c) {
   for (Distribution& d : c.pot_offset) slots.emplace_back(&d);
   slots.emplace_back(&c.clutter_x);
   slots.emplace_back(&c.clutter_y);
+  slots.emplace_back(&c.touch_sigma);
+  slots.emplace_back(&c.station_survey_sigma);
+  slots.emplace_back(&c.image_sigma);
   return slots;
 }
 
@@ -45,6 +48,9 @@ std::vector<DistributionField> MakeFields() {
   for (const std::string& name : PotChannelNames()) fields.push_back({"potentiometer", name, any});
   fields.push_back({"clutter", "x", any});
   fields.push_back({"clutter", "y", any});
+  fields.push_back({"noise", "touch_sigma", {0, 5, false, "a noise level", "N"}, true});
+  fields.push_back({"noise", "station_survey_sigma", {0, 0.1, false, "a survey error", "m"}, true});
+  fields.push_back({"noise", "image_sigma", {0, 64, false, "a noise level", "grey levels"}, true});
   return fields;
 }
 

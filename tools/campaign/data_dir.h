@@ -14,6 +14,13 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bad input already said as diagnostics (`file:line: error: ...` lines, core/diagnostic.h):
+// the CLI prints what() as it is, without its "mend: error: " prefix, and exits 2.
+class DiagnosticsError : public UsageError {
+ public:
+  using UsageError::UsageError;
+};
+
 // The data directory (the one holding mjcf/ and core/knowledge/), searched in this order:
 // `flag` (--data-dir) if not empty; the MEND_DATA_DIR environment variable; the install
 // location next to the binary (<prefix>/share/mend); the source tree the binary was built

@@ -119,6 +119,15 @@ nlohmann::json DiscoveryRecordJson(const DiscoveryRecord& r) {
                  {"moa_why", o.moa ? json(o.moa->why) : json(nullptr)},
                  {"tests_run", o.moa ? MoaJson(*o.moa) : json::array()},
                  {"fault", r.fault}};
+  if (o.chain) {
+    record["chain"] = {
+        {"explanation", o.chain->explanation},
+        {"decider", o.chain->decider},
+        {"identified", o.chain->moa ? json(IdentifiedName(*o.chain->moa)) : json(nullptr)},
+        {"moa_result", o.chain->moa ? json(o.chain->moa->result) : json(nullptr)},
+        {"decision", o.chain->decision},
+        {"why", o.chain->why}};
+  }
   return record;
 }
 
@@ -152,6 +161,16 @@ nlohmann::json DiscoveryJson(const DiscoveryReportInfo& info, const DiscoveryCam
   j["moa_cases"] = t.moa_cases;
   j["moa_correct"] = t.moa_correct;
   j["moa_recovery_accuracy"] = t.moa_cases == 0 ? json(nullptr) : json(t.moa_recovery_accuracy());
+  j["moa_accuracy_all"] = t.all_cases == 0 ? json(nullptr) : json(t.moa_accuracy_all());
+  j["all_failures"] = t.all_cases;
+  j["all_correct"] = t.all_correct;
+  j["anomaly_recall"] = t.uncatalogued_cases == 0 ? json(nullptr) : json(t.anomaly_recall());
+  j["uncatalogued_failures"] = t.uncatalogued_cases;
+  j["anomalies_reported"] = t.anomaly_reported;
+  j["chain_accuracy"] = t.chain_cases == 0 ? json(nullptr) : json(t.chain_accuracy());
+  j["chain_cases"] = t.chain_cases;
+  j["chain_correct"] = t.chain_correct;
+  j["chain_reached_moa"] = t.chain_reached_moa;
   j["min_tests"] = MinimumTestsJson(t.min_tests);
   j["shipped_min_tests"] = MinimumTestsJson(t.shipped_min_tests);
   j["records"] = json::array();
@@ -207,7 +226,20 @@ void Accuracy(const DiscoveryTables& t, std::ostringstream& md) {
         "right recovery chosen, e.g. PALM-TOUCH for IN-GRASP: both NULL-PLAN): "
      << t.moa_same_recovery << " / " << t.moa_cases << " = "
      << (t.moa_cases ? Fixed(t.moa_recovery_accuracy(), 3) : std::string("n/a")) << "."
-     << "\n\n### Confusion matrix\n\nRows: the label; columns: what MOA identified "
+     << "\n\nOver every failure of the action, uncatalogued states included (right: the label "
+        "identified, or `anomaly` for an uncatalogued state): **"
+     << t.all_correct << " / " << t.all_cases << " = "
+     << (t.all_cases ? Fixed(t.moa_accuracy_all(), 3) : std::string("n/a"))
+     << "** (target 0.90). Anomaly recall, the uncatalogued states MOA called an anomaly: **"
+     << t.anomaly_reported << " / " << t.uncatalogued_cases << " = "
+     << (t.uncatalogued_cases ? Fixed(t.anomaly_recall(), 3) : std::string("n/a"))
+     << "** (target 0.5).";
+  if (t.chain_cases > 0) {
+    md << " MEND's whole chain (FRA, DECIDER, then MOA; `--policy mend`), right as above: **"
+       << t.chain_correct << " / " << t.chain_cases << " = " << Fixed(t.chain_accuracy(), 3)
+       << "** (target 0.90); it reached MOA in " << t.chain_reached_moa << ".";
+  }
+  md << "\n\n### Confusion matrix\n\nRows: the label; columns: what MOA identified "
         "(`anomaly`: every outcome eliminated; `ambiguous`: no test separates the rest).\n\n";
   std::set<std::string> identified;
   for (const auto& [label, row] : t.confusion)

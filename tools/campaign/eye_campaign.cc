@@ -9,7 +9,7 @@ namespace mend::campaign {
 
 sim::EyeEvalSummary RunEyeCampaign(const std::string& scene, const sim::EyeEvalConfig& config,
                                    int jobs) {
-  if (config.placements <= 0) return sim::SummariseEyeEvaluation({});
+  if (config.placements <= 0) return sim::SummariseEyeEvaluation({}, config.distance_bin);
   sim::World first(scene);  // a bad scene or a missing rock fails here, before any thread
   std::vector<sim::PlacementScore> placements(config.placements);
   placements[0] = sim::ScorePlacement(&first, config, 0);
@@ -20,7 +20,7 @@ sim::EyeEvalSummary RunEyeCampaign(const std::string& scene, const sim::EyeEvalC
     if (!world) world = std::make_unique<sim::World>(scene);
     placements[k + 1] = sim::ScorePlacement(world.get(), config, k + 1);
   });
-  return sim::SummariseEyeEvaluation(std::move(placements));
+  return sim::SummariseEyeEvaluation(std::move(placements), config.distance_bin);
 }
 
 }  // namespace mend::campaign

@@ -26,15 +26,16 @@ DiscoverySample SampleDiscoveryTrial(const CampaignConfig& config, int index) {
 DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoverySample& sample,
                                   const std::string& data_dir, const core::Knowledge& knowledge,
                                   const recovery::OutcomeModel& model,
-                                  const SnapshotWanted& snapshot_wanted) {
+                                  const SnapshotWanted& snapshot_wanted,
+                                  const recovery::OutcomeModels* chain) {
   DiscoveryRecord record;
   record.sample = sample;
   const sim::TrialConfig trial = TrialConfigFor(config, sample.world, data_dir);
-  DiscoveryHandler handler(model, "rock1", snapshot_wanted);
+  DiscoveryHandler handler(model, "rock1", snapshot_wanted, chain);
   try {
-    const sim::TrialResult result =
-        sim::RunTrial(trial, knowledge, handler, {&handler}, {},
-                      [&](sim::World* world) { handler.SetWorld(world); });
+    const sim::TrialResult result = sim::RunTrial(
+        trial, knowledge, handler, {&handler}, {},
+        [&](sim::World* world, sim::ErrorSources* errors) { handler.SetWorld(world, errors); });
     record.fault = result.fault;
   } catch (const std::exception& e) {
     record.kind = "error";
@@ -107,7 +108,7 @@ DiscoveryCampaign RunDiscovery(const DiscoveryOptions& options, const core::Know
     }
     DiscoveryRecord record =
         RunDiscoveryTrial(options.config, SampleDiscoveryTrial(options.config, i), options.data_dir,
-                          knowledge, model, wanted);
+                          knowledge, model, wanted, options.chain);
     if (record.observation.snapshot) {
       store.Offer(UncataloguedKind(record.observation.label.description), i,
                   std::move(*record.observation.snapshot));

@@ -58,13 +58,16 @@ struct DiscoveryRecord {
 DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoverySample& sample,
                                   const std::string& data_dir, const core::Knowledge& knowledge,
                                   const recovery::OutcomeModel& model,
-                                  const SnapshotWanted& snapshot_wanted = {});
+                                  const SnapshotWanted& snapshot_wanted = {},
+                                  const recovery::OutcomeModels* chain = nullptr);
 
 struct DiscoveryOptions {
   CampaignConfig config;  // the worlds (its trials and seed: the run's)
   int jobs = 1;           // worker threads, each with its own sim::World and GL context
   std::string data_dir;   // holds mjcf/
   bool snapshots = true;  // render one overview image per kind of uncatalogued state
+  // With models: also run MEND's whole chain (FRA, DECIDER, MOA) on each failure (policy mend)
+  const recovery::OutcomeModels* chain = nullptr;
   // Called after each trial, serialised, with the number done (progress reports).
   std::function<void(int done, int total)> progress;
 };

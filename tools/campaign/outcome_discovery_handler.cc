@@ -4,6 +4,8 @@
 
 #include <cctype>
 
+#include "recovery/explanation.h"
+#include "recovery/mend_recovery_handler.h"
 #include "render/gl_context.h"
 
 namespace mend::campaign {
@@ -33,8 +35,12 @@ TestValue ValueOf(const recovery::OutcomeTest& test, const core::TestReading& re
 //----------------------------------------------------------------------------------------------
 // PhysicsSnapshot
 
-PhysicsSnapshot::PhysicsSnapshot(sim::World* world)
-    : world_(world), data_(mj_makeData(world->model())), set_points_(world->set_points()) {
+PhysicsSnapshot::PhysicsSnapshot(sim::World* world, sim::ErrorSources* errors)
+    : world_(world),
+      data_(mj_makeData(world->model())),
+      set_points_(world->set_points()),
+      errors_(errors),
+      errors_state_(errors ? *errors : sim::ErrorSources()) {
   mj_copyData(data_, world->model(), world->data());
 }
 
@@ -47,6 +53,7 @@ void PhysicsSnapshot::Restore() const {
   if (!world_->fault().empty()) world_->ResetToHome(0);
   mj_copyData(world_->data(), world_->model(), data_);
   world_->set_points() = set_points_;
+  if (errors_ != nullptr) *errors_ = errors_state_;
 }
 
 sim::OutcomeLabel LabelNow(sim::World* world, const sim::RockBefore& before) {
@@ -63,6 +70,20 @@ std::string UncataloguedKind(const std::string& description) {
   if (digit != std::string::npos) kind.erase(digit);
   while (!kind.empty() && std::isspace(static_cast<unsigned char>(kind.back()))) kind.pop_back();
   return kind.empty() ? "uncatalogued" : kind;
+}
+
+ChainValue RunChain(const recovery::OutcomeModels& models, core::RecoveryContext& context) {
+  recovery::MendRecoveryHandler mend(models);
+  mend.Recover(context);
+  ChainValue chain;
+  if (mend.episodes().empty()) return chain;
+  const recovery::RecoveryEpisode& episode = mend.episodes().back();
+  if (episode.chosen) chain.explanation = recovery::ToString(*episode.chosen);
+  chain.decider = episode.decider;
+  if (episode.outcome) chain.moa = MoaValueOf(*episode.outcome);
+  chain.decision = std::string(recovery::DecisionName(episode.decision));
+  chain.why = episode.why;
+  return chain;
 }
 
 MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis) {
@@ -85,13 +106,16 @@ MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis) {
 // DiscoveryHandler
 
 DiscoveryHandler::DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
-                                   SnapshotWanted snapshot_wanted)
+                                   SnapshotWanted snapshot_wanted,
+                                   const recovery::OutcomeModels* chain)
     : model_(model),
       rock_body_(std::move(rock_body)),
-      snapshot_wanted_(std::move(snapshot_wanted)) {}
+      snapshot_wanted_(std::move(snapshot_wanted)),
+      chain_(chain) {}
 
-void DiscoveryHandler::SetWorld(sim::World* world) {
+void DiscoveryHandler::SetWorld(sim::World* world, sim::ErrorSources* errors) {
   world_ = world;
+  errors_ = errors;
   before_ = sim::CaptureRock(*world, rock_body_);
 }
 
@@ -187,13 +211,18 @@ core::RecoveryDecision DiscoveryHandler::Recover(core::RecoveryContext& context)
     return core::RecoveryDecision::Abort("outcome discovery: no routines for " + action);
   }
   // the failure state: physics and belief, restored before each information-gathering test
-  const PhysicsSnapshot physics(world_);
+  const PhysicsSnapshot physics(world_, errors_);
   const core::WorldModel belief = context.world;
   const core::HandFrame failure_hand = context.world.hand().frame;
   const core::MoaInput input{node->call, context.replies, failure_hand, context.failure};
   observation_.tests = ReadEveryTest(context, input, *routines, physics, belief);
   // then MEND's own analysis, from the same state
   observation_.moa = MoaValueOf(recovery::RunOutcomeAnalysis(model_, context));
+  if (chain_ != nullptr) {
+    physics.Restore();
+    context.world = belief;
+    observation_.chain = RunChain(*chain_, context);
+  }
   return core::RecoveryDecision::Abort("outcome discovery: " + action + " failed (" + failure +
                                        "); outcome " + observation_.label.outcome +
                                        ", MOA: " + observation_.moa->result + " " +

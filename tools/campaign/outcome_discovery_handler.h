@@ -16,6 +16,7 @@
 #include "recovery/multiple_outcome_analysis.h"
 #include "recovery/outcome_model.h"
 #include "render/camera_renderer.h"
+#include "sim/errors/error_sources.h"
 #include "sim/physics/world.h"
 #include "sim/truth/outcome_labeller.h"
 
@@ -25,11 +26,13 @@ namespace mend::campaign {
 // Physics state
 
 // Everything of a World that changes while it runs: its mjData (copied whole) and the servo
-// set points. Restoring one puts the simulation back exactly where it was (a fault is
-// cleared). The World must outlive the snapshot.
+// set points, and with them the state of the arm's error sources (the random streams of the
+// servo errors and the sensor noise), so that what runs after a restore draws the same errors.
+// Restoring one puts the simulation back exactly where it was (a fault is cleared). The World
+// and the error sources must outlive the snapshot.
 class PhysicsSnapshot {
  public:
-  explicit PhysicsSnapshot(sim::World* world);
+  explicit PhysicsSnapshot(sim::World* world, sim::ErrorSources* errors = nullptr);
   ~PhysicsSnapshot();
   PhysicsSnapshot(const PhysicsSnapshot&) = delete;
   PhysicsSnapshot& operator=(const PhysicsSnapshot&) = delete;
@@ -41,6 +44,8 @@ class PhysicsSnapshot {
   sim::World* world_;
   mjData* data_ = nullptr;
   sim::ServoSetPoints set_points_;
+  sim::ErrorSources* errors_;
+  sim::ErrorSources errors_state_;
 };
 
 // The label of `world`'s current state, judged after a Forward on a copy of the state (the
@@ -76,6 +81,16 @@ struct MoaValue {
   std::string why;
 };
 
+// What MEND's whole chain (policy mend: FRA, then DECIDER, then MOA when DECIDER sends the
+// reason there) concluded about the failure, run from the failure state.
+struct ChainValue {
+  std::string explanation;      // FRA's chosen explanation ("" when none)
+  std::string decider;          // DECIDER's class of it
+  std::optional<MoaValue> moa;  // when DECIDER sent it to multiple outcome analysis
+  std::string decision;         // the episode's decision: "patched", "human_aid", ...
+  std::string why;
+};
+
 struct DiscoveryObservation {
   enum class Kind {
     kNotReached,    // the plan ended before the action ran (e.g. an earlier action failed)
@@ -87,9 +102,10 @@ struct DiscoveryObservation {
   std::string failure;        // the action's failure, or the failure that ended the plan
   std::string failed_action;  // the action of that failure ("" when none)
   bool labelled = false;
-  sim::OutcomeLabel label;       // truth at the failure (or at completion for kNoFailure)
-  std::vector<TestValue> tests;  // kActionFailed: every test of the model, in model order
-  std::optional<MoaValue> moa;   // kActionFailed
+  sim::OutcomeLabel label;          // truth at the failure (or at completion for kNoFailure)
+  std::vector<TestValue> tests;     // kActionFailed: every test of the model, in model order
+  std::optional<MoaValue> moa;      // kActionFailed
+  std::optional<ChainValue> chain;  // kActionFailed, when the chain was asked for
   std::optional<render::CameraImage> snapshot;  // the overview camera at the labelling
 };
 
@@ -111,11 +127,14 @@ std::string UncataloguedKind(const std::string& description);
 class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObserver {
  public:
   // `model` must outlive the handler; `rock_body` is the MJCF body of the action's object.
+  // With `chain` (which must outlive the handler), MEND's whole chain also runs from the
+  // failure state, after the direct MOA.
   DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
-                   SnapshotWanted snapshot_wanted = {});
+                   SnapshotWanted snapshot_wanted = {},
+                   const recovery::OutcomeModels* chain = nullptr);
 
   // RunTrial's world_ready.
-  void SetWorld(sim::World* world);
+  void SetWorld(sim::World* world, sim::ErrorSources* errors);
 
   core::RecoveryDecision Recover(core::RecoveryContext& context) override;
   void OnEvent(const core::TraceEvent& event) override;
@@ -133,7 +152,9 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
   const recovery::OutcomeModel& model_;
   std::string rock_body_;
   SnapshotWanted snapshot_wanted_;
+  const recovery::OutcomeModels* chain_;
   sim::World* world_ = nullptr;
+  sim::ErrorSources* errors_ = nullptr;
   int node_ = -1;  // the modelled action's node, once initiated
   sim::RockBefore before_;
   DiscoveryObservation observation_;
@@ -141,6 +162,10 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
 
 // A MoaValue from MEND's analysis.
 MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis);
+
+// Runs policy mend's recovery (FRA, DECIDER, MOA) on `context` and says what it concluded; the
+// decision itself is dropped.
+ChainValue RunChain(const recovery::OutcomeModels& models, core::RecoveryContext& context);
 
 }  // namespace mend::campaign
 

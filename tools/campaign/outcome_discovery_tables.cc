@@ -62,6 +62,12 @@ bool SameRecovery(const recovery::OutcomeModel& model, const std::string& a, con
   return true;
 }
 
+// Whether an analysis answered a failure labelled `label` right: the label itself when it is
+// catalogued, "anomaly" when it is not.
+bool Right(const MoaValue& moa, const std::string& label, bool catalogued) {
+  return catalogued ? IdentifiedName(moa) == label : moa.result == "anomaly";
+}
+
 }  // namespace
 
 std::optional<int> DeriveEntry(const EmpiricalCell& cell) {
@@ -124,6 +130,12 @@ DiscoveryTables TabulateDiscovery(const std::vector<DiscoveryRecord>& records,
     if (r.observation.moa) {
       const std::string identified = IdentifiedName(*r.observation.moa);
       ++t.confusion[label][identified];
+      ++t.all_cases;
+      if (o < 0) {
+        ++t.uncatalogued_cases;
+        if (r.observation.moa->result == "anomaly") ++t.anomaly_reported;
+      }
+      t.all_correct += Right(*r.observation.moa, label, o >= 0);
       if (o >= 0) {
         ++t.moa_cases;
         if (identified == label) ++t.moa_correct;
@@ -132,6 +144,13 @@ DiscoveryTables TabulateDiscovery(const std::vector<DiscoveryRecord>& records,
         if (!r.observation.moa->identified.empty() && SameRecovery(model, first, label)) {
           ++t.moa_same_recovery;
         }
+      }
+    }
+    if (r.observation.chain) {
+      ++t.chain_cases;
+      if (r.observation.chain->moa) {
+        ++t.chain_reached_moa;
+        t.chain_correct += Right(*r.observation.chain->moa, label, o >= 0);
       }
     }
     if (o < 0) continue;

@@ -86,6 +86,26 @@ struct DiscoveryTables {
   double moa_recovery_accuracy() const {
     return moa_cases == 0 ? 0.0 : double(moa_same_recovery) / moa_cases;
   }
+  // Over every failure of the action where MOA ran, catalogued or not: right when MOA
+  // identified a catalogued label, or answered "anomaly" to an uncatalogued state.
+  int all_cases = 0;
+  int all_correct = 0;
+  double moa_accuracy_all() const { return all_cases == 0 ? 0.0 : double(all_correct) / all_cases; }
+  // The uncatalogued failures where MOA ran, and those it called an anomaly.
+  int uncatalogued_cases = 0;
+  int anomaly_reported = 0;
+  double anomaly_recall() const {
+    return uncatalogued_cases == 0 ? 0.0 : double(anomaly_reported) / uncatalogued_cases;
+  }
+  // MEND's whole chain (FRA, DECIDER, MOA; `discover --policy mend`), over every failure of
+  // the action it ran on: right when its MOA identified a catalogued label, or reported an
+  // anomaly for an uncatalogued state. A chain that never reached MOA identified nothing.
+  int chain_cases = 0;
+  int chain_correct = 0;
+  int chain_reached_moa = 0;
+  double chain_accuracy() const {
+    return chain_cases == 0 ? 0.0 : double(chain_correct) / chain_cases;
+  }
   MinimumTests min_tests;          // of the derived matrix, null entries as 0
   MinimumTests shipped_min_tests;  // of the shipped matrix, for comparison
 };

@@ -1,12 +1,13 @@
 #include "tools/campaign/report_reader.h"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
 #include <utility>
 
+#include "core/text_file.h"
+#include "tools/campaign/json_lines.h"
 #include "tools/campaign/report_json.h"
 
 namespace mend::campaign {
@@ -15,13 +16,13 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+// core::ReadTextFile: a regular file only (a FIFO does not block), at most kMaxRecordFileBytes.
 bool ReadFile(const fs::path& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *text = buffer.str();
-  return static_cast<bool>(in) || in.eof();
+  core::Parsed<std::string> read =
+      core::ReadTextFile(path.string(), core::kMaxRecordFileBytes, core::TextMode::kBytes);
+  if (!read.ok()) return false;
+  *text = std::move(*read.value);
+  return true;
 }
 
 // "parse error at line 1, column 5: syntax error ..." without nlohmann's "[json.exception...] "
@@ -75,6 +76,11 @@ bool ReadSummary(const fs::path& path, json* summary, std::string* error) {
     *error = path.string() + ": error: cannot read it (missing or unreadable)";
     return false;
   }
+  if (!JsonNestsAtMost(text)) {
+    *error = path.string() + ": error: not valid JSON: arrays and objects nest more than " +
+             std::to_string(kMaxJsonDepth) + " deep";
+    return false;
+  }
   try {
     *summary = json::parse(text);
   } catch (const json::parse_error& e) {
@@ -99,6 +105,11 @@ bool ReadRecords(const fs::path& path, std::vector<json>* records, std::string* 
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     const std::string where = path.string() + ":" + std::to_string(number) + ": error: ";
     json record;
+    if (!JsonNestsAtMost(line)) {
+      *error = where + "not valid JSON: arrays and objects nest more than " +
+               std::to_string(kMaxJsonDepth) + " deep";
+      return false;
+    }
     try {
       record = json::parse(line);
     } catch (const json::parse_error& e) {
@@ -140,7 +151,8 @@ void ReadSnapshots(const fs::path& dir, ReportInputs* in) {
   std::map<std::string, ReportSnapshot> by_outcome;
   std::string text;
   if (ReadFile(dir / "index.json", &text)) {
-    const json index = json::parse(text, nullptr, false);
+    const json index =
+        JsonNestsAtMost(text) ? json::parse(text, nullptr, false) : json(json::value_t::discarded);
     if (!index.is_array())
       in->warnings.push_back((dir / "index.json").string() +
                              " is not a JSON array; captions lack trials");

@@ -58,6 +58,11 @@ std::vector<std::pair<std::string, const Distribution*>> Distributions(const Cam
     all.emplace_back("clutter.x", &c.clutter_x);
     all.emplace_back("clutter.y", &c.clutter_y);
   }
+  if (c.touch_sigma) all.emplace_back("noise.touch_sigma", &*c.touch_sigma);
+  if (c.station_survey_sigma) {
+    all.emplace_back("noise.station_survey_sigma", &*c.station_survey_sigma);
+  }
+  if (c.image_sigma) all.emplace_back("noise.image_sigma", &*c.image_sigma);
   return all;
 }
 
@@ -163,6 +168,13 @@ sim::TrialConfig TrialConfigFor(const CampaignConfig& config, const WorldSample&
   trial.rock_pose = sim::RockPose{value("rock.x"), value("rock.y"), value("rock.yaw")};
   if (sample.clutter) trial.obstacle_position = {{value("clutter.x"), value("clutter.y")}};
   trial.action_servo_injections = sample.injections;
+  if (sample.values.count("noise.touch_sigma")) {
+    trial.arm_errors.touch_sigma = value("noise.touch_sigma");
+  }
+  if (sample.values.count("noise.station_survey_sigma")) {
+    trial.station_survey.sigma = value("noise.station_survey_sigma");
+  }
+  if (sample.values.count("noise.image_sigma")) trial.eye.noise_sigma = value("noise.image_sigma");
   return trial;
 }
 

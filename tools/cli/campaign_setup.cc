@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/diagnostic.h"
 #include "recovery/policy.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/campaign/policy_run.h"
@@ -44,11 +45,15 @@ campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
   std::vector<campaign::ConfigError> errors;
   std::optional<campaign::CampaignConfig> config = campaign::LoadCampaignConfig(path, &errors);
   if (!config) {
+    if (errors.empty()) throw UsageError(path + ": not a campaign config");
+    // printed as they are (no second "error:" prefix), the first kMaxPrintedDiagnostics
     std::string text;
-    const size_t shown = std::min<size_t>(errors.size(), 20);
-    for (size_t i = 0; i < shown; ++i) text += (i ? "\n" : "") + errors[i].ToString();
-    if (errors.size() > shown) text += "\n(" + std::to_string(errors.size() - shown) + " more)";
-    throw UsageError(text.empty() ? path + ": not a campaign config" : text);
+    const size_t shown = std::min(errors.size(), core::kMaxPrintedDiagnostics);
+    for (size_t i = 0; i < shown; ++i) text += errors[i].ToString() + "\n";
+    if (errors.size() > shown) {
+      text += std::to_string(errors.size() - shown) + " more errors not shown\n";
+    }
+    throw campaign::DiagnosticsError(text);
   }
   if (flags.trials) {
     if (*flags.trials < 1)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/number_text.h"
 #include "tools/campaign/campaign_files.h"
 #include "tools/campaign/campaign_finish.h"
 #include "tools/campaign/campaign_runner.h"
@@ -40,14 +41,13 @@ struct CampaignOptions {
 // "I/N" -> (I, N), 0 <= I < N.
 std::pair<int, int> ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
-  try {
-    if (slash != std::string::npos) {
-      size_t a = 0, b = 0;
-      const int i = std::stoi(text.substr(0, slash), &a);
-      const int n = std::stoi(text.substr(slash + 1), &b);
-      if (a == slash && b == text.size() - slash - 1 && n >= 1 && i >= 0 && i < n) return {i, n};
+  if (slash != std::string::npos) {
+    constexpr std::int64_t kMaxShards = 1 << 20;
+    const auto i = core::ToInteger(std::string_view(text).substr(0, slash), 0, kMaxShards);
+    const auto n = core::ToInteger(std::string_view(text).substr(slash + 1), 1, kMaxShards);
+    if (i.ok() && n.ok() && *i.value < *n.value) {
+      return {static_cast<int>(*i.value), static_cast<int>(*n.value)};
     }
-  } catch (const std::exception&) {
   }
   throw UsageError("--shard " + text + ": expected I/N with 0 <= I < N, e.g. 0/4");
 }

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/check.h"
-#include "core/kb/kb_parser.h"
 #include "core/knowledge_loader.h"
+#include "core/text_file.h"
 #include "recovery/outcome_model_parser.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/cli/global_options.h"
@@ -17,51 +17,80 @@
 namespace mend::tools {
 namespace {
 
+struct CheckOptions {
+  std::vector<std::string> files;
+  std::string kb;  // --kb: the actions plans are checked against when no FILE is a .kb
+};
+
 // True for an outcome-model file (core/knowledge/outcomes/*.kb): a .kb file whose text has an
 // OUTCOME-MODEL form.
-bool IsOutcomeModelFile(const std::string& path) {
-  std::string text;
-  return std::filesystem::path(path).extension() == ".kb" && core::ReadTextFile(path, &text) &&
-         text.find("(OUTCOME-MODEL") != std::string::npos;
+bool IsOutcomeModelFile(const core::SourceText& file) {
+  return std::filesystem::path(file.path).extension() == ".kb" &&
+         file.text.find("(OUTCOME-MODEL") != std::string::npos;
 }
 
-// The outcome models of `outcome_files` checked against the knowledge of `paths`.
-std::vector<core::Diagnostic> CheckOutcomeFiles(const std::vector<std::string>& outcome_files,
-                                                const std::vector<std::string>& paths) {
-  if (outcome_files.empty()) return {};
-  core::Parsed<core::Knowledge> knowledge = core::LoadKnowledgeFiles(paths, /*require_kb=*/false);
-  if (!knowledge.ok()) return {};  // already reported by CheckFiles
-  return recovery::LoadOutcomeModelFiles(outcome_files, *knowledge.value).diagnostics;
+bool HasKnowledgeBase(const std::vector<core::SourceText>& files) {
+  return std::any_of(files.begin(), files.end(), [](const core::SourceText& f) {
+    return std::filesystem::path(f.path).extension() == ".kb";
+  });
 }
 
-int RunCheck(const GlobalOptions& global, const std::vector<std::string>& files) {
-  std::vector<std::string> paths;
-  std::vector<std::string> outcome_files;
-  for (const std::string& file : files) {
-    (IsOutcomeModelFile(file) ? outcome_files : paths).push_back(file);
+// The shipped knowledge files and outcome models, for `mend check` with no FILE.
+std::vector<std::string> ShippedFiles(const GlobalOptions& global) {
+  const std::string data_dir = campaign::FindDataDir(global.data_dir).string();
+  std::vector<std::string> files = core::DefaultKnowledgeFiles(data_dir);
+  for (std::string& path : recovery::DefaultOutcomeModelFiles(data_dir)) {
+    files.push_back(std::move(path));
   }
-  if (files.empty()) {
-    // the shipped knowledge: actions.kb and every plan beside it
-    auto dir = campaign::FindDataDir(global.data_dir) / "core" / "knowledge";
-    paths.push_back((dir / "actions.kb").string());
-    std::vector<std::string> plans;
-    for (const auto& entry : std::filesystem::directory_iterator(dir / "plans")) {
-      if (entry.path().extension() == ".plan") plans.push_back(entry.path().string());
+  return files;
+}
+
+// The knowledge `outcome_files` are checked against: that of the files given, or the shipped
+// knowledge when only outcome models were given.
+core::Parsed<core::Knowledge> OutcomeKnowledge(const GlobalOptions& global,
+                                               const std::vector<core::SourceText>& knowledge_files,
+                                               core::Parsed<core::Knowledge> checked) {
+  if (!knowledge_files.empty()) return checked;
+  return core::LoadDefaultKnowledge(campaign::FindDataDir(global.data_dir).string());
+}
+
+int RunCheck(const GlobalOptions& global, const CheckOptions& options) {
+  const std::vector<std::string> paths =
+      options.files.empty() ? ShippedFiles(global) : options.files;
+  // each file is read once, here
+  std::vector<core::Diagnostic> diagnostics;
+  std::vector<core::SourceText> knowledge_files;
+  std::vector<core::SourceText> outcome_files;
+  for (core::SourceText& file : core::ReadKnowledgeFiles(paths, &diagnostics)) {
+    (IsOutcomeModelFile(file) ? outcome_files : knowledge_files).push_back(std::move(file));
+  }
+  // plans alone are checked against the shipped actions.kb, or --kb
+  std::string reference = options.kb;
+  if (reference.empty() && !knowledge_files.empty() && !HasKnowledgeBase(knowledge_files)) {
+    reference =
+        (campaign::FindDataDir(global.data_dir) / "core" / "knowledge" / "actions.kb").string();
+  }
+  // nothing left to check (only outcome models, or files that could not be read): no note
+  core::Parsed<core::Knowledge> knowledge;
+  if (!knowledge_files.empty()) {
+    knowledge = core::CheckTexts(knowledge_files, reference);
+    diagnostics.insert(diagnostics.end(), knowledge.diagnostics.begin(),
+                       knowledge.diagnostics.end());
+  }
+  if (!outcome_files.empty()) {
+    const core::Parsed<core::Knowledge> against =
+        OutcomeKnowledge(global, knowledge_files, std::move(knowledge));
+    if (against.ok()) {  // else: already reported
+      for (core::Diagnostic& d :
+           recovery::LoadOutcomeModelTexts(outcome_files, *against.value).diagnostics) {
+        diagnostics.push_back(std::move(d));
+      }
     }
-    std::sort(plans.begin(), plans.end());
-    paths.insert(paths.end(), plans.begin(), plans.end());
-    outcome_files =
-        recovery::DefaultOutcomeModelFiles(campaign::FindDataDir(global.data_dir).string());
   }
-  std::vector<core::Diagnostic> diagnostics = core::CheckFiles(paths);
-  for (core::Diagnostic& d : CheckOutcomeFiles(outcome_files, paths)) {
-    diagnostics.push_back(std::move(d));
-  }
-  const std::size_t checked = paths.size() + outcome_files.size();
+  const std::size_t checked = paths.size();
   std::cerr << core::FormatDiagnostics(diagnostics);
   if (core::HasErrors(diagnostics)) {
-    int errors = 0;
-    for (const auto& d : diagnostics) errors += d.severity == core::DiagnosticSeverity::kError;
+    const std::size_t errors = core::CountErrors(diagnostics);
     std::cerr << "mend check: " << errors << (errors == 1 ? " error" : " errors") << " in "
               << checked << (checked == 1 ? " file\n" : " files\n");
     return kExitBadInput;
@@ -73,17 +102,22 @@ int RunCheck(const GlobalOptions& global, const std::vector<std::string>& files)
 }  // namespace
 
 void AddCheckCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
-  auto files = std::make_shared<std::vector<std::string>>();
+  auto options = std::make_shared<CheckOptions>();
   CLI::App* command = app->add_subcommand(
       "check",
       "Validate knowledge-base (.kb) and plan (.plan) files together, without running "
-      "anything: plans are checked against the actions of the .kb files. Prints every "
-      "diagnostic as FILE:LINE:COL: error: MESSAGE; exits 0 when all are valid, 2 otherwise. "
-      "Outcome-model files (.kb files of OUTCOME-MODEL forms) are checked against the actions "
-      "and plans of the others. With no FILE, checks the shipped core/knowledge/actions.kb, "
+      "anything: plans are checked against the actions of the .kb files (when no FILE is a "
+      ".kb file, against the shipped core/knowledge/actions.kb, or --kb). Prints every "
+      "diagnostic as FILE:LINE:COL: error: MESSAGE (the first 20, then how many more); exits 0 "
+      "when all are valid, 2 otherwise. Outcome-model files (.kb files of OUTCOME-MODEL forms) "
+      "are checked against the actions and plans of the others (the shipped ones when no "
+      "other is given). With no FILE, checks the shipped core/knowledge/actions.kb, "
       "plans/*.plan and outcomes/*.kb.");
-  command->add_option("FILE", *files, "Files to check (.kb, .plan and outcome-model .kb)");
-  command->callback([=] { *exit_code = RunCheck(*global, *files); });
+  command->add_option("FILE", options->files, "Files to check (.kb, .plan and outcome-model .kb)");
+  command->add_option("--kb", options->kb,
+                      "Knowledge file the plans are checked against when no FILE is a .kb file "
+                      "(default: the shipped core/knowledge/actions.kb)");
+  command->callback([=] { *exit_code = RunCheck(*global, *options); });
 }
 
 }  // namespace mend::tools

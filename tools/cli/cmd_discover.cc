@@ -40,6 +40,7 @@ struct DiscoverOptions {
   std::string config;  // empty: bench/campaigns/discover-mhtg.toml
   int jobs = -1;       // -1: not given, the hardware threads
   std::string out;
+  std::string policy = "moa";  // "mend": also run the whole FRA, DECIDER, MOA chain
 };
 
 int HardwareThreads() {
@@ -110,9 +111,18 @@ void PrintTotals(const campaign::DiscoveryTables& t, const std::filesystem::path
     std::printf("  %s on %s: model %d, read true in %.3f of %d\n", c.test.c_str(),
                 c.outcome.c_str(), c.model, c.empirical_fraction, c.n);
   }
-  std::printf("moa_accuracy: %d/%d = %.3f (the right recovery: %d/%d = %.3f)\n", t.moa_correct,
-              t.moa_cases, t.moa_accuracy(), t.moa_same_recovery, t.moa_cases,
-              t.moa_recovery_accuracy());
+  std::printf(
+      "moa_accuracy: %d/%d = %.3f (catalogued outcomes; the right recovery: %d/%d = %.3f)\n",
+      t.moa_correct, t.moa_cases, t.moa_accuracy(), t.moa_same_recovery, t.moa_cases,
+      t.moa_recovery_accuracy());
+  std::printf("moa_accuracy_all: %d/%d = %.3f (every failure; uncatalogued right as anomaly)\n",
+              t.all_correct, t.all_cases, t.moa_accuracy_all());
+  std::printf("anomaly_recall: %d/%d = %.3f\n", t.anomaly_reported, t.uncatalogued_cases,
+              t.anomaly_recall());
+  if (t.chain_cases > 0) {
+    std::printf("chain_accuracy: %d/%d = %.3f (FRA, DECIDER, MOA; reached MOA in %d)\n",
+                t.chain_correct, t.chain_cases, t.chain_accuracy(), t.chain_reached_moa);
+  }
   std::cout << "wrote " << (dir / "discovery.json").string() << " and "
             << (dir / "summary.md").string() << "\n";
 }
@@ -145,6 +155,7 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   run.config = LoadCampaign(data_dir, flags);
   run.jobs = campaign::ClampJobs(options.jobs == -1 ? 0 : options.jobs, options.trials);
   run.data_dir = data_dir.string();
+  if (options.policy == "mend") run.chain = models;
   const auto started = std::chrono::steady_clock::now();
   run.progress = [&](int done, int total) {
     if (done % kProgressEvery != 0 && done != total) return;
@@ -156,8 +167,7 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   std::cout << "mend discover: " << action << " (" << model->name << "), " << options.trials
             << " trials, seed " << options.seed << ", " << run.jobs << " worker thread(s)"
             << std::endl;
-  const campaign::DiscoveryCampaign campaign =
-      campaign::RunDiscovery(run, *knowledge, *model);
+  const campaign::DiscoveryCampaign campaign = campaign::RunDiscovery(run, *knowledge, *model);
   const campaign::DiscoveryTables tables = campaign::TabulateDiscovery(campaign.records, *model);
 
   campaign::DiscoveryReportInfo info{action,
@@ -212,6 +222,13 @@ void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
                       "hardware threads, " +
                           std::to_string(HardwareThreads()) + " here)");
   command->add_option("--out", options->out, "Output directory (created if missing)")->required();
+  command
+      ->add_option("--policy", options->policy,
+                   "moa: run multiple outcome analysis directly on each failure; mend: also "
+                   "run MEND's whole chain (FRA, DECIDER, then MOA) from the same state and "
+                   "report its accuracy (chain_accuracy)")
+      ->check(CLI::IsMember({"moa", "mend"}))
+      ->capture_default_str();
   command->callback([=] { *exit_code = RunDiscover(*global, *options); });
 }
 

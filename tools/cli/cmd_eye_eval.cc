@@ -22,11 +22,29 @@ struct EyeEvalOptions {
   double approach_height = 0.15;
   std::string json;
   int jobs = 0;  // 0: the hardware threads
+  std::string resolution =
+      std::to_string(sim::EyeConfig{}.width) + "x" + std::to_string(sim::EyeConfig{}.height);
+  double image_noise = sim::EyeConfig{}.noise_sigma;
+  int antialiasing = sim::EyeConfig{}.render.multisamples;
 };
+
+nlohmann::json StatsJson(const sim::ErrorStats& stats);
+
+nlohmann::json DistanceJson(const std::vector<sim::DistanceBin>& bins) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const sim::DistanceBin& bin : bins) {
+    rows.push_back({{"from_m", bin.from},
+                    {"to_m", bin.to},
+                    {"locate", StatsJson(bin.locate)},
+                    {"lrth", StatsJson(bin.lrth)}});
+  }
+  return rows;
+}
 
 nlohmann::json StatsJson(const sim::ErrorStats& stats) {
   return {{"count", stats.count},
           {"mean_mm", stats.mean_mm},
+          {"p50_mm", stats.p50_mm},
           {"p95_mm", stats.p95_mm},
           {"max_mm", stats.max_mm}};
 }
@@ -36,6 +54,7 @@ nlohmann::json SweepJson(const sim::EyeEvalSummary& summary) {
   for (const sim::PlacementScore& p : summary.placements) {
     placements.push_back({{"truth", p.truth},
                           {"yaw", p.yaw},
+                          {"distance_m", p.distance},
                           {"located", p.located},
                           {"lrth", p.lrth},
                           {"locate_error_mm", 1000 * p.locate_error},
@@ -54,12 +73,13 @@ nlohmann::json SweepJson(const sim::EyeEvalSummary& summary) {
           {"height_p95_mm", summary.height.p95_mm},
           {"locate", StatsJson(summary.locate)},
           {"lrth", StatsJson(summary.lrth)},
+          {"by_distance", DistanceJson(summary.by_distance)},
           {"per_placement", placements}};
 }
 
 void PrintRow(const char* what, const sim::ErrorStats& stats, int of) {
-  std::printf("  %-26s answered %3d/%-3d  mean %6.1f mm  p95 %6.1f mm  max %6.1f mm\n", what,
-              stats.count, of, stats.mean_mm, stats.p95_mm, stats.max_mm);
+  std::printf("  %-26s answered %3d/%-3d  mean %6.1f  p50 %6.1f  p95 %6.1f  max %6.1f mm\n", what,
+              stats.count, of, stats.mean_mm, stats.p50_mm, stats.p95_mm, stats.max_mm);
 }
 
 sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& options, double sigma) {
@@ -68,12 +88,24 @@ sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& option
   config.seed = options.seed;
   config.calibration_sigma = sigma;
   config.approach_height = options.approach_height;
+  config.eye.width = options.resolution == "320x240" ? 320 : 640;
+  config.eye.height = options.resolution == "320x240" ? 240 : 480;
+  config.eye.noise_sigma = options.image_noise;
+  config.eye.render.multisamples = options.antialiasing;
   const sim::EyeEvalSummary summary = campaign::RunEyeCampaign(scene, config, options.jobs);
   std::printf("calibration error sigma %.3f m / %.2f deg per axis:\n", sigma, sigma / 0.01);
   PrintRow("LOCATE position", summary.locate, options.placements);
   PrintRow("LOCATE-RELATIVE-TO-HAND", summary.lrth, options.placements);
   PrintRow("width |error|", summary.width, options.placements);
   PrintRow("height |error|", summary.height, options.placements);
+  std::printf("  error against the distance from the head:\n");
+  for (const sim::DistanceBin& bin : summary.by_distance) {
+    std::printf(
+        "    %.2f-%.2f m  LOCATE n %3d p50 %5.1f p95 %5.1f mm   LRTH n %3d p50 %5.1f p95 %5.1f "
+        "mm\n",
+        bin.from, bin.to, bin.locate.count, bin.locate.p50_mm, bin.locate.p95_mm, bin.lrth.count,
+        bin.lrth.p50_mm, bin.lrth.p95_mm);
+  }
   return summary;
 }
 
@@ -81,8 +113,11 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
   auto data_dir = campaign::FindDataDir(global.data_dir);
   auto scene = campaign::ResolveDataFile(data_dir, options.scene);
   sim::World check(scene.string());  // a bad scene is bad input before anything is printed
-  std::printf("mend eye-eval: %d placements, seed %llu\n", options.placements,
-              static_cast<unsigned long long>(options.seed));
+  std::printf(
+      "mend eye-eval: %d placements, seed %llu, %s images, %dx anti-aliasing, noise sigma %.1f "
+      "levels\n",
+      options.placements, static_cast<unsigned long long>(options.seed), options.resolution.c_str(),
+      options.antialiasing, options.image_noise);
   const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, 0.0);
   const bool miscalibrated = options.calibration_error > 0;
   const sim::EyeEvalSummary biased =
@@ -105,6 +140,9 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     json["seed"] = options.seed;
     json["calibration_error_m"] = options.calibration_error;
     json["calibration_error_deg"] = options.calibration_error / 0.01;
+    json["resolution"] = options.resolution;
+    json["image_noise_sigma"] = options.image_noise;
+    json["antialiasing"] = options.antialiasing;
     json["zero_calibration_error"] = SweepJson(ideal);
     json["target_locate_met"] = locate_met;
     json["target_lrth_met"] = lrth_met;
@@ -123,7 +161,8 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       "Measure the EYE: put the rock at N random reachable poses in view, and report the "
       "position error (mean, p95, max; mm) of LOCATE and of LOCATE-RELATIVE-TO-HAND (after "
       "APPROACH: the hand 15 cm above the located rock and 8 cm beyond it from the head) "
-      "against ground truth, and LOCATE's width and height errors; once with a perfectly "
+      "against ground truth, LOCATE's width and height errors, and the errors binned by the rock's "
+      "distance from the head (JSON: by_distance); once with a perfectly "
       "calibrated head and once with the calibration error. JSON: the keys locate_mean_mm, "
       "locate_p95_mm, lrth_mean_mm, lrth_p95_mm (and width/height) are those with the "
       "calibration error; zero_calibration_error holds the same without. Exits 0 when both "
@@ -156,6 +195,23 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
                    "the numbers do not depend on it)")
       ->check(CLI::Range(0, 100000));
   command->add_option("--scene", options->scene, "Scene file holding rock1")->capture_default_str();
+  command
+      ->add_option("--resolution", options->resolution,
+                   "Image size of the stereo pair: 640x480 or 320x240")
+      ->check(CLI::IsMember({"640x480", "320x240"}))
+      ->capture_default_str();
+  command
+      ->add_option("--image-noise", options->image_noise,
+                   "Pixel-intensity noise, standard deviation in grey levels of 255 per channel "
+                   "(0: none)")
+      ->check(CLI::Range(0.0, 50.0))
+      ->capture_default_str();
+  command
+      ->add_option("--antialiasing", options->antialiasing,
+                   "Samples per pixel of the rendered images (MSAA; 0: one, edges quantised to "
+                   "whole pixels)")
+      ->check(CLI::IsMember({0, 2, 4, 8}))
+      ->capture_default_str();
   command->callback([=] { *exit_code = RunEyeEval(*global, *options); });
 }
 

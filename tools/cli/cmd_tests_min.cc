@@ -2,14 +2,15 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string>
+#include <vector>
 
+#include "core/diagnostic.h"
+#include "core/text_file.h"
 #include "recovery/outcome_model_parser.h"
 #include "recovery/test_matrix.h"
 #include "recovery/test_policy.h"
@@ -36,11 +37,29 @@ struct TestsMinResult {
   std::optional<recovery::TestPolicy> policy;
 };
 
+// Reports `message` about the file of `options` (a diagnostic, printed without "mend: error:").
+std::nullopt_t FileError(const TestsMinOptions& options, const std::string& message,
+                         std::vector<core::Diagnostic>* errors) {
+  errors->push_back(core::MakeError(core::SourceLocation{options.file, 0, 0}, message));
+  return std::nullopt;
+}
+
 // The matrix of an outcome-model file (core/knowledge/outcomes/*.kb): the model named --model,
 // or the file's only one; every test, feedback and information-gathering, with their costs.
-recovery::TestMatrix LoadModelMatrix(const TestsMinOptions& options, const std::string& text) {
-  core::Parsed<recovery::OutcomeModels> models = recovery::ParseOutcomeModels(text, options.file);
-  if (!models.ok()) throw campaign::UsageError(core::FormatDiagnostic(models.diagnostics.front()));
+std::optional<recovery::TestMatrix> LoadModelMatrix(const TestsMinOptions& options,
+                                                    std::vector<core::Diagnostic>* errors) {
+  if (options.priors) return FileError(options, "outcome models have no priors", errors);
+  core::Parsed<std::string> text = core::ReadTextFile(options.file, core::kMaxKnowledgeFileBytes);
+  if (!text.ok()) {
+    *errors = std::move(text.diagnostics);
+    return std::nullopt;
+  }
+  core::Parsed<recovery::OutcomeModels> models =
+      recovery::ParseOutcomeModels(*text.value, options.file);
+  if (!models.ok()) {
+    *errors = std::move(models.diagnostics);
+    return std::nullopt;
+  }
   const std::vector<recovery::OutcomeModel>& all = models.value->models;
   const recovery::OutcomeModel* model = nullptr;
   std::string names;
@@ -48,40 +67,42 @@ recovery::TestMatrix LoadModelMatrix(const TestsMinOptions& options, const std::
   if (!options.model.empty()) {
     model = models.value->FindByName(options.model);
     if (model == nullptr) {
-      throw campaign::UsageError(options.file + ": error: no outcome model " + options.model +
-                                 " (the file has " + names + ")");
+      return FileError(options,
+                       "no outcome model " +
+                           core::EscapeInput(options.model, core::kMaxQuotedBytes) +
+                           " (the file has " + names + ")",
+                       errors);
     }
   } else if (all.size() == 1) {
     model = &all.front();
   } else {
-    throw campaign::UsageError(options.file + ": error: " + std::to_string(all.size()) +
-                               " outcome models (" + names + "); choose one with --model");
+    return FileError(
+        options,
+        std::to_string(all.size()) + " outcome models (" + names + "); choose one with --model",
+        errors);
   }
   return recovery::WithObjective(model->Matrix(), options.costs, options.priors);
 }
 
-recovery::TestMatrix LoadMatrix(const TestsMinOptions& options) {
-  std::ifstream in(options.file, std::ios::binary);
-  if (!in) throw campaign::UsageError(options.file + ": error: cannot open test matrix file");
-  std::stringstream text;
-  text << in.rdbuf();
+// The matrix of FILE, or nothing with the diagnostics in `errors`.
+std::optional<recovery::TestMatrix> LoadMatrix(const TestsMinOptions& options,
+                                               std::vector<core::Diagnostic>* errors) {
   if (std::filesystem::path(options.file).extension() == ".kb") {
-    if (options.priors)
-      throw campaign::UsageError(options.file + ": error: outcome models have no priors");
-    return LoadModelMatrix(options, text.str());
+    return LoadModelMatrix(options, errors);
   }
   if (!options.model.empty()) {
     throw campaign::UsageError("--model " + options.model + ": only for outcome-model (.kb) files");
   }
-  recovery::TestMatrixLoad load = recovery::ParseTestMatrix(text.str(), options.file);
-  if (!load.matrix) throw campaign::UsageError(load.error);
+  recovery::TestMatrixLoad load = recovery::LoadTestMatrixFile(options.file);
+  if (!load.matrix) {
+    errors->push_back(load.diagnostic);
+    return std::nullopt;
+  }
   if (options.costs && !load.matrix->has_costs) {
-    throw campaign::UsageError(options.file +
-                               ": error: --costs given, but the file has no 'cost' column");
+    return FileError(options, "--costs given, but the file has no 'cost' column", errors);
   }
   if (options.priors && !load.matrix->has_priors) {
-    throw campaign::UsageError(options.file +
-                               ": error: --priors given, but the file has no 'prior' row");
+    return FileError(options, "--priors given, but the file has no 'prior' row", errors);
   }
   return recovery::WithObjective(*load.matrix, options.costs, options.priors);
 }
@@ -166,7 +187,13 @@ nlohmann::json ResultJson(const recovery::TestMatrix& m, const TestsMinOptions& 
 }
 
 int RunTestsMin(const TestsMinOptions& options) {
-  recovery::TestMatrix matrix = LoadMatrix(options);
+  std::vector<core::Diagnostic> errors;
+  std::optional<recovery::TestMatrix> loaded = LoadMatrix(options, &errors);
+  if (!loaded) {
+    std::cerr << core::FormatDiagnostics(errors);
+    return kExitBadInput;
+  }
+  const recovery::TestMatrix& matrix = *loaded;
   TestsMinResult result;
   result.unseparated = recovery::UnseparatedPairs(matrix);
   result.selection =

@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
+  } catch (const mend::campaign::DiagnosticsError& e) {
+    std::cerr << e.what();
+    return kExitBadInput;
   } catch (const mend::campaign::UsageError& e) {
     std::cerr << "mend: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -65,6 +65,28 @@ TEST_F(ActionRoutinesTest, MoveHandToGraspDerivesTheGraspFrameFromTheDescriptor)
             1u);
 }
 
+TEST_F(ActionRoutinesTest, ThePerpendicularTwinsTurnTheHandAQuarterTurnOppositeWays) {
+  // the hand at the failure: over the rock, sliding along +y
+  world_.AddFrame({"FAILURE-HAND-3", HandFrame{{0.5, 0.0, 0.04}, {0, 0, -1}, {0, 1, 0}}});
+  auto descent = [&](const std::string& action) {
+    const Interpretation interpretation =
+        Routines(action).Interpret({action, {"ROCK1", "FAILURE-HAND-3"}, ""}, world_);
+    EXPECT_FALSE(interpretation.error.has_value()) << action;
+    EXPECT_EQ(interpretation.primitives.size(), 3u) << action;  // up, over (turned), down
+    return interpretation.primitives.empty() ? HandFrame{} : interpretation.primitives.back().frame;
+  };
+  const HandFrame turned = descent("MOVE-HAND-TO-GRASP-PERPENDICULAR");
+  const HandFrame other = descent("MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR");
+  // approach (0, 0, -1) x sliding (0, 1, 0) = (1, 0, 0); the twin the opposite: the same grasp
+  // across the rock with the hand rolled a half turn
+  EXPECT_NEAR(turned.sliding[0], 1.0, 1e-12);
+  EXPECT_NEAR(other.sliding[0], -1.0, 1e-12);
+  EXPECT_NEAR(turned.sliding[1], 0.0, 1e-12);
+  EXPECT_NEAR(other.sliding[1], 0.0, 1e-12);
+  EXPECT_EQ(turned.position, other.position);
+  EXPECT_EQ(turned.approach, (Vec3{0, 0, -1}));
+}
+
 TEST_F(ActionRoutinesTest, OpenHandIsVerifiedByTheFingerSeparation) {
   EXPECT_EQ(JudgeOpenHand(world_, tuning_).verdict, Verdict::kTrue);
   Hand({0.3, 0, 0.3}, 0.05, 0);

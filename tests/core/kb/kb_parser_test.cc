@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <ostream>
+#include <random>
+
+#include "core/text_file.h"
 
 namespace mend::core {
 namespace {
@@ -196,7 +199,144 @@ TEST(KbParserTest, MissingFileIsADiagnostic) {
   const Parsed<KnowledgeBase> parsed = LoadKnowledgeBaseFile("/nonexistent/actions.kb");
   EXPECT_FALSE(parsed.ok());
   EXPECT_EQ(FormatDiagnostic(parsed.diagnostics.at(0)),
-            "/nonexistent/actions.kb: error: cannot read file");
+            "/nonexistent/actions.kb: error: cannot read the file: No such file or directory");
+}
+
+//---------------------------------------------------------------------------------------------
+// Hostile input (issue 12): each class of defect, with its message and line
+
+constexpr char kSeverity[] =
+    "(ACTION-TYPE LOCATE (rock) SENSOR)\n"
+    "(OPERATIONAL-ERROR LOCATE (rock) INACCURACY)\n"
+    "(SEVERITY (OPERATIONAL-ERROR LOCATE (rock) INACCURACY) 1)\n";
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+std::string FirstError(const Parsed<KnowledgeBase>& parsed) {
+  EXPECT_FALSE(parsed.ok());
+  return parsed.diagnostics.empty() ? "" : FormatDiagnostic(parsed.diagnostics.front());
+}
+
+TEST(KbParserTest, SeverityBeyondIntRangeIsADiagnosticNotAnException) {
+  // was "mend: internal error: stoi"
+  EXPECT_EQ(FirstError(ParseKnowledgeBase(Replace(kSeverity, " 1)", " 99999999999)"), "t.kb")),
+            "t.kb:3:56: error: SEVERITY '99999999999' is out of range -1000000..1000000");
+  EXPECT_EQ(FirstError(ParseKnowledgeBase(Replace(kSeverity, " 1)", " 2147483648)"), "t.kb")),
+            "t.kb:3:56: error: SEVERITY '2147483648' is out of range -1000000..1000000");
+  EXPECT_EQ(FirstError(ParseKnowledgeBase(Replace(kSeverity, " 1)", " 1.5)"), "t.kb")),
+            "t.kb:3:56: error: SEVERITY is an integer, not '1.5'");
+  const Parsed<KnowledgeBase> negative =
+      ParseKnowledgeBase(Replace(kSeverity, " 1)", " -1000000)"), "t.kb");
+  ASSERT_TRUE(negative.ok());
+  EXPECT_EQ(negative.value->FindAction("LOCATE")->failure_reasons[0].severity, -1000000);
+}
+
+TEST(KbParserTest, FiftyThousandNestedParenthesesAreADiagnosticNotAStackOverflow) {
+  // was SIGSEGV; at top level a few hundred thousand did the same
+  for (const std::string& text :
+       {"(ACTION-TYPE X " + std::string(50000, '('), std::string(300000, '('),
+        "(A " + std::string(50000, '(') + std::string(50001, ')')}) {
+    const Parsed<KnowledgeBase> parsed = ParseKnowledgeBase(text, "deep.kb");
+    ASSERT_FALSE(parsed.ok());
+    bool nesting = false;
+    for (const Diagnostic& d : parsed.diagnostics) {
+      nesting = nesting || d.message == "lists nest more than 64 deep here; this list is left out";
+    }
+    EXPECT_TRUE(nesting) << FormatDiagnostics(parsed.diagnostics);
+  }
+  const Parsed<KnowledgeBase> deep =
+      ParseKnowledgeBase("(ACTION-TYPE X " + std::string(50000, '('), "deep.kb");
+  EXPECT_EQ(FormatDiagnostic(deep.diagnostics.at(0)),
+            "deep.kb:1:1: error: unbalanced "
+            "parentheses: this '(' is never closed");
+  EXPECT_THAT(FormatDiagnostics(deep.diagnostics),
+              ::testing::HasSubstr("deep.kb:1:79: error: lists nest more than 64 deep here; this "
+                                   "list is left out\n"));
+}
+
+std::string ReplaceAll(const std::string& text, char from, const std::string& to) {
+  std::string out;
+  for (char c : text) out += c == from ? to : std::string(1, c);
+  return out;
+}
+
+TEST(KbParserTest, CrOnlyCrlfAndByteOrderMarkReadAsLfFiles) {
+  const std::string lf = std::string("; comment\n") + kSeverity;
+  for (const std::string& text :
+       {ReplaceAll(lf, '\n', "\r"), ReplaceAll(lf, '\n', "\r\n"), "\xef\xbb\xbf" + lf}) {
+    const Parsed<KnowledgeBase> parsed = ParseKnowledgeBase(text, "t.kb");
+    ASSERT_TRUE(parsed.ok()) << FormatDiagnostics(parsed.diagnostics);  // CR only: zero forms
+    EXPECT_EQ(parsed.value->FindAction("LOCATE")->failure_reasons[0].severity, 1);
+    EXPECT_EQ(parsed.value->FindAction("LOCATE")->location.line, 2);
+  }
+  // an error in a CR-only file has its line
+  EXPECT_EQ(FirstError(ParseKnowledgeBase("; c\r(A)\r", "cr.kb")),
+            "cr.kb:2:2: error: unknown relation 'A'");
+}
+
+TEST(KbParserTest, HugeSymbolsAndControlBytesAreEscapedAndCut) {
+  const std::string symbol(1 << 20, 'a');
+  const Parsed<KnowledgeBase> parsed =
+      ParseKnowledgeBase("(ACTION-TYPE " + symbol + " () EFFECTOR)\n(\x1b[2J\x07)\n", "t.kb");
+  ASSERT_EQ(parsed.diagnostics.size(), 2u);
+  EXPECT_EQ(FormatDiagnostic(parsed.diagnostics[0]),
+            "t.kb:1:14: error: expected an action name (an upper-case name), found '" +
+                std::string(kMaxQuotedBytes, 'a') + "...'");
+  EXPECT_EQ(FormatDiagnostic(parsed.diagnostics[1]),
+            R"(t.kb:2:2: error: unknown relation '\x1b[2J\x07')");
+}
+
+TEST(KbParserTest, AFileOfDuplicatesStopsAtTheErrorLimit) {
+  // was 137 MB of messages for 50 MB; now at most kMaxErrorsPerFile, then a note
+  std::string text;
+  for (int i = 0; i < 40000; ++i) text += "(ACTION-TYPE A () EFFECTOR)\n";
+  const Parsed<KnowledgeBase> parsed = ParseKnowledgeBase(text, "dup.kb");
+  ASSERT_EQ(parsed.diagnostics.size(), kMaxErrorsPerFile + 1);
+  EXPECT_EQ(FormatDiagnostic(parsed.diagnostics[0]),
+            "dup.kb:2:14: error: action 'A' is defined twice; first defined at line 1:1");
+  EXPECT_EQ(FormatDiagnostic(parsed.diagnostics.back()),
+            "dup.kb: note: too many errors (100); the rest of the file is not checked");
+  EXPECT_THAT(FormatDiagnostics(parsed.diagnostics),
+              ::testing::EndsWith("80 more errors and 1 note not shown\n"));
+}
+
+TEST(KbParserTest, TextAboveTheSizeLimitIsRefused) {
+  const Parsed<KnowledgeBase> parsed =
+      ParseKnowledgeBase(std::string(kMaxKnowledgeFileBytes + 1, ' '), "big.kb");
+  EXPECT_EQ(FirstError(parsed),
+            "big.kb: error: the file is larger than the limit of 4194304 bytes (4 MiB)");
+}
+
+TEST(KbParserTest, RandomMutationsOfTheShippedFileAreDiagnosedNeverThrown) {
+  // 16 of 500 such mutations ended in "mend: internal error: stoi"
+  const Parsed<std::string> shipped = ReadTextFile(
+      std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/actions.kb", kMaxKnowledgeFileBytes);
+  ASSERT_TRUE(shipped.ok());
+  std::mt19937 random(12);
+  const std::string alphabet = "()0123456789-;\n \"AZaz?";
+  for (int trial = 0; trial < 500; ++trial) {
+    std::string text = *shipped.value;
+    for (int edit = 0; edit < 8; ++edit) {
+      const std::size_t at = random() % text.size();
+      switch (random() % 3) {
+        case 0:
+          text[at] = alphabet[random() % alphabet.size()];
+          break;
+        case 1:
+          text.insert(at, std::string(1 + random() % 12, alphabet[random() % 11]));
+          break;
+        default:
+          text.erase(at, 1 + random() % 8);
+      }
+    }
+    Parsed<KnowledgeBase> parsed;
+    ASSERT_NO_THROW(parsed = ParseKnowledgeBase(text, "m.kb")) << "trial " << trial;
+    EXPECT_EQ(parsed.ok(), !HasErrors(parsed.diagnostics));
+    EXPECT_LE(CountErrors(parsed.diagnostics), kMaxErrorsPerFile);
+  }
 }
 
 }  // namespace

@@ -38,5 +38,43 @@ TEST(SExprTest, UnclosedAtEndOfFileIsReportedAtTheOpeningParenthesis) {
   EXPECT_EQ(diagnostics[0].location.column, 3);
 }
 
+TEST(SExprTest, ListsNestedTooDeepAreLeftOutAndTheRestIsRead) {
+  std::vector<Diagnostic> diagnostics;
+  const std::string deep =
+      "(A " + std::string(100, '(') + "x" + std::string(100, ')') + " B)\n(C)\n";
+  const std::vector<SExpr> forms = ReadSExprs(deep, "t.kb", &diagnostics);
+  ASSERT_EQ(diagnostics.size(), 1u);
+  EXPECT_EQ(FormatDiagnostic(diagnostics[0]),
+            "t.kb:1:67: error: lists nest more than 64 deep here; this list is left out");
+  ASSERT_EQ(forms.size(), 2u);
+  EXPECT_EQ(forms[0].items.back().atom, "B");  // what follows the deep list is kept
+  EXPECT_EQ(ToString(forms[1]), "(C)");
+  // 64 deep is allowed
+  diagnostics.clear();
+  ReadSExprs(std::string(64, '(') + std::string(64, ')'), "t.kb", &diagnostics);
+  EXPECT_TRUE(diagnostics.empty());
+}
+
+TEST(SExprTest, ADeepListOpenAtColumnOneStillEndsTheForm) {
+  std::vector<Diagnostic> diagnostics;
+  const std::vector<SExpr> forms =
+      ReadSExprs("(A " + std::string(70, '(') + "\n(B)\n", "t.kb", &diagnostics);
+  ASSERT_EQ(diagnostics.size(), 2u);
+  EXPECT_EQ(diagnostics[0].message, "unbalanced parentheses: this '(' is never closed");
+  ASSERT_EQ(forms.size(), 2u);
+  EXPECT_EQ(ToString(forms[1]), "(B)");
+}
+
+TEST(SExprTest, QuoteFormShowsAHugeFormCut) {
+  std::vector<Diagnostic> diagnostics;
+  std::string wide = "(";
+  for (int i = 0; i < 100000; ++i) wide += " ATOM";
+  const std::vector<SExpr> forms = ReadSExprs(wide + ")", "t.kb", &diagnostics);
+  ASSERT_EQ(forms.size(), 1u);
+  EXPECT_EQ(QuoteForm(forms[0]),
+            "'(ATOM ATOM ATOM ATOM ATOM ATOM ATOM ATOM ATOM ATOM ATOM ATOM "
+            "ATO...'");
+}
+
 }  // namespace
 }  // namespace mend::core

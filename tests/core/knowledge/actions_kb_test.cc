@@ -114,7 +114,16 @@ const std::vector<AppendixModel>& Additions() {
       // the recoveries of multiple outcome analysis (Fig 5.7)
       {"SEARCH-LEFT", {"rock", "frame"}, kMoaRecovery},
       {"SEARCH-RIGHT", {"rock", "frame"}, kMoaRecovery},
-      {"MOVE-HAND-TO-GRASP-PERPENDICULAR", {"rock", "frame"}, kMoaRecovery},
+      {"MOVE-HAND-TO-GRASP-PERPENDICULAR",
+       {"rock", "frame"},
+       {{"OE", "SERVO-ERROR"},
+        {"OE", "ROLL-LIMIT"},
+        {"IE", "LOCATION(rock)"},
+        {"PE", "EMPTY-HAND"},
+        {"PE", "OPEN-HAND"},
+        {"RESULT", "WITHIN-GRASP(rock)"}}},
+      // the correction of its ROLL-LIMIT: the other quarter turn
+      {"MOVE-HAND-TO-GRASP-OTHER-PERPENDICULAR", {"rock", "frame"}, kMoaRecovery},
   };
   return table;
 }

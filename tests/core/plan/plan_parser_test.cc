@@ -8,6 +8,7 @@
 
 #include "core/kb/kb_parser.h"
 #include "core/plan/plan_validator.h"
+#include "core/text_file.h"
 
 namespace mend::core {
 namespace {
@@ -128,6 +129,60 @@ TEST(PlanParserTest, ErrorsInOnePlanDoNotHideTheNextPlansErrors) {
   ASSERT_EQ(diagnostics.size(), 1u);
   EXPECT_EQ(diagnostics[0].location.line, 1);
   EXPECT_THAT(plans.Names(), ElementsAre("Q"));  // P is not built
+}
+
+//---------------------------------------------------------------------------------------------
+// Hostile input (issue 12)
+
+TEST(PlanParserTest, CrOnlyCrlfAndByteOrderMarkReadAsLfFiles) {
+  const std::string lf = "# pick it up\nP = (rock) BEGIN\n  OPEN; GRASP(rock)\nEND\n";
+  std::string cr = lf, crlf;
+  for (char& c : cr) c = c == '\n' ? '\r' : c;
+  for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  for (const std::string& text : {cr, crlf, "\xef\xbb\xbf" + lf}) {
+    const Parsed<PlanLibrary> parsed = ParsePlans(text, "t.plan");
+    ASSERT_TRUE(parsed.ok()) << FormatDiagnostics(parsed.diagnostics);  // CR only: one comment
+    EXPECT_EQ(parsed.value->Find("P")->steps.size(), 2u);
+    EXPECT_EQ(parsed.value->Find("P")->steps[1].location.line, 3);
+  }
+}
+
+TEST(PlanParserTest, ControlBytesAndLongNamesAreEscapedAndCut) {
+  const std::vector<Diagnostic> control = Diagnose("P = (r) BEGIN OPEN; \x1b END");
+  EXPECT_EQ(FormatDiagnostic(control.at(0)), R"(t.plan:1:21: error: unexpected character '\x1b')");
+  const std::string name(100000, 'q');
+  const std::vector<Diagnostic> long_name = Diagnose(name + " = (r) BEGIN OPEN END");
+  EXPECT_EQ(FormatDiagnostic(long_name.at(0)),
+            "t.plan:1:1: error: a plan name must be upper case, not '" +
+                std::string(kMaxQuotedBytes, 'q') + "...'");
+}
+
+TEST(PlanParserTest, BinaryGarbageStopsAtTheErrorLimit) {
+  std::vector<Diagnostic> diagnostics;
+  ParsePlansPartially(std::string(1 << 20, '\x01'), "bin.plan", &diagnostics);
+  ASSERT_EQ(diagnostics.size(), kMaxErrorsPerFile + 1);
+  EXPECT_EQ(FormatDiagnostic(diagnostics.back()),
+            "bin.plan: note: too many errors (100); the rest of the file is not checked");
+}
+
+TEST(PlanParserTest, CallsNestedDeeperThanInstantiationExpandsAreReported) {
+  std::string chain;
+  for (int i = 0; i < 2000; ++i) {
+    chain += "P" + std::to_string(i) + " = BEGIN P" + std::to_string(i + 1) + " END\n";
+  }
+  chain += "P2000 = BEGIN OPEN END\n";
+  const std::vector<Diagnostic> diagnostics = Diagnose(chain);
+  ASSERT_FALSE(diagnostics.empty());
+  EXPECT_THAT(FormatDiagnostic(diagnostics[0]),
+              ::testing::StartsWith("t.plan:1:1: error: plan calls nest more than 32 deep: P0 -> "
+                                    "P1 -> P2 -> "));
+  // 32 deep is allowed
+  std::string ok;
+  for (int i = 0; i < 31; ++i) {
+    ok += "P" + std::to_string(i) + " = BEGIN P" + std::to_string(i + 1) + " END\n";
+  }
+  ok += "P31 = BEGIN OPEN END\n";
+  EXPECT_TRUE(Diagnose(ok).empty()) << FormatDiagnostics(Diagnose(ok));
 }
 
 }  // namespace

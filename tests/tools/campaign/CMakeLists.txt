@@ -3,6 +3,7 @@ mend_add_test(tools_statistics_test SOURCES statistics_test.cc LIBS mend_experim
 mend_add_test(tools_report_test SOURCES report_test.cc LIBS mend_experiment)
 mend_add_test(tools_campaign_config_test SOURCES campaign_config_test.cc LIBS mend_experiment)
 mend_add_test(tools_config_reader_test SOURCES config_reader_test.cc LIBS mend_experiment)
+mend_add_test(tools_json_lines_test SOURCES json_lines_test.cc LIBS mend_campaign_inputs)
 mend_add_test(tools_config_schema_test SOURCES config_schema_test.cc LIBS mend_experiment)
 mend_add_test(tools_servo_reader_test SOURCES servo_reader_test.cc LIBS mend_experiment)
 mend_add_test(tools_canonical_toml_test SOURCES canonical_toml_test.cc LIBS mend_experiment)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tests/tools/campaign/config_test_util.h"
+#include "tools/campaign/world_sampler.h"
 
 namespace mend::campaign {
 namespace {
@@ -18,6 +19,8 @@ namespace {
 using config_test::Errors;
 using config_test::Parse;
 using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 //----------------------------------------------------------------------------------------------
 // what a good file gives
@@ -131,6 +134,64 @@ TEST(CampaignConfigErrorTest, MissingFile) {
   EXPECT_FALSE(LoadCampaignConfig(dir, &errors).has_value());
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].ToString(), dir + ": error: cannot read the file: it is a directory");
+}
+
+TEST(CampaignConfigErrorTest, CrOnlyCrlfAndByteOrderMarkAreAccepted) {
+  for (const std::string& text :
+       {std::string("[campaign]\rname = \"cr\"\rtrials = 3\r"),
+        std::string("\xef\xbb\xbf[campaign]\r\nname = \"bom\"\r\ntrials = 3\r\n")}) {
+    std::vector<ConfigError> errors;
+    const std::optional<CampaignConfig> config = ParseCampaignConfig(text, "t.toml", &errors);
+    ASSERT_TRUE(config.has_value()) << (errors.empty() ? "" : errors[0].ToString());
+    EXPECT_EQ(config->trials, 3);
+  }
+}
+
+TEST(CampaignConfigErrorTest, ControlBytesAndLongKeysAreEscapedAndCut) {
+  const std::string key(100000, 'k');
+  const std::vector<std::string> long_key = Errors("[campaign]\n" + key + " = 1\n");
+  ASSERT_EQ(long_key.size(), 1u);
+  EXPECT_THAT(long_key[0], ::testing::StartsWith("t.toml:2: error: 'campaign." +
+                                                 std::string(55, 'k') + "...': unknown key"));
+  EXPECT_LT(long_key[0].size(), 400u);
+  // a key holding ESC (written \u001b, which TOML allows) is shown escaped
+  EXPECT_THAT(
+      Errors("[campaign]\n\"\\u001b[2J\" = 2\n"),
+      ElementsAre(::testing::StartsWith(R"(t.toml:2: error: campaign.\x1b[2J: unknown key)")));
+}
+
+TEST(CampaignConfigErrorTest, DeepDottedKeysAndTableHeadersAreErrorsNotStackOverflows) {
+  std::string dotted = "a", header = "[a";
+  for (int i = 0; i < 200000; ++i) dotted += ".a", header += ".a";
+  EXPECT_THAT(Errors("[campaign]\n" + dotted + " = 1\n"),
+              ElementsAre("t.toml:2: error: keys nest more than 64 levels deep on this line"));
+  EXPECT_THAT(Errors("# c\n" + header + "]\n"),
+              ElementsAre("t.toml:2: error: keys nest more than 64 levels deep on this line"));
+  std::string tables;
+  for (int i = 0; i < 1100; ++i) tables += "[t" + std::to_string(i) + "]\n";
+  EXPECT_THAT(
+      Errors(tables),
+      ElementsAre("t.toml:1025: error: more than 1024 tables ([...] headers) in one config"));
+}
+
+TEST(CampaignConfigErrorTest, NumbersDatesAndDotsInStringsAreNotKeyLevels) {
+  std::string values;
+  for (int i = 0; i < 200; ++i) values += (i ? ", 0." : "0.") + std::to_string(i + 1);
+  std::string quoted = "\"";
+  for (int i = 0; i < 200; ++i) quoted += "a.";
+  quoted += "\"";
+  // each line is well within the limits: what toml++ says next is about the keys, not nesting
+  const std::vector<std::string> errors = Errors("[sweep]\nkey = \"camera.offset_x\"\nvalues = [" +
+                                                 values + "]\n" + "# " + quoted + "\n");
+  for (const std::string& e : errors) EXPECT_THAT(e, Not(HasSubstr("levels deep"))) << e;
+}
+
+TEST(CampaignConfigErrorTest, AConfigAboveTheSizeLimitIsRefused) {
+  std::vector<ConfigError> errors;
+  EXPECT_FALSE(ParseCampaignConfig(std::string((1 << 20) + 1, '#'), "t.toml", &errors).has_value());
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].ToString(),
+            "t.toml: error: the file is larger than the limit of 1048576 bytes (1 MiB)");
 }
 
 TEST(CampaignConfigErrorTest, WrongTypes) {
@@ -291,10 +352,49 @@ TEST(ShippedCampaignConfigTest, DiscoverMhtgIsTheDiscoverySampler) {
   EXPECT_EQ(roll.probability, 0.3);
   EXPECT_EQ(roll.group, lowering.group);
   ASSERT_TRUE(roll.joints[5].has_value());
-  EXPECT_EQ(roll.joints[5]->ToString(), "50% U(-2.8, -2) + 50% U(2, 2.8)");
-  EXPECT_EQ(roll.overrides.at("rock.half_x"), Distribution::Uniform(0.064, 0.075));
-  EXPECT_EQ(roll.overrides.at("rock.half_y"), Distribution::Uniform(0.018, 0.03));
+  // a wrist servo error of a few degrees on a rock that just fits the hand (DOUBLE-TOUCH)
+  EXPECT_EQ(roll.joints[5]->ToString(), "50% U(-0.1, -0.03) + 50% U(0.03, 0.1)");
+  EXPECT_EQ(roll.overrides.at("rock.half_x"), Distribution::Uniform(0.07, 0.08));
+  EXPECT_EQ(roll.overrides.at("rock.half_y"), Distribution::Uniform(0.06, 0.064));
   EXPECT_EQ(roll.overrides.at("camera.offset_y"), Distribution::Uniform(-0.01, 0.01));
+}
+
+}  // namespace
+}  // namespace mend::campaign
+
+namespace mend::campaign {
+namespace {
+
+TEST(CampaignConfigNoiseTest, NoiseLevelsReachTheTrialAndRoundTrip) {
+  const CampaignConfig c = Parse(R"(
+[noise]
+touch_sigma = 0.2
+station_survey_sigma = { uniform = [0.001, 0.004] }
+image_sigma = 3
+)");
+  ASSERT_TRUE(c.touch_sigma.has_value());
+  ASSERT_TRUE(c.station_survey_sigma.has_value());
+  const WorldSample sample = SampleWorld(c, 3);
+  const sim::TrialConfig trial = TrialConfigFor(c, sample, "/data");
+  EXPECT_EQ(trial.arm_errors.touch_sigma, 0.2);
+  EXPECT_GE(trial.station_survey.sigma, 0.001);
+  EXPECT_LT(trial.station_survey.sigma, 0.004);
+  EXPECT_EQ(trial.eye.noise_sigma, 3);
+  config_test::ExpectSameSettings(c, Parse(CanonicalToml(c)));
+  // absent: the sensors' defaults, and no [noise] in the canonical form
+  const CampaignConfig plain = Parse("");
+  const sim::TrialConfig defaults = TrialConfigFor(plain, SampleWorld(plain, 3), "/data");
+  EXPECT_EQ(defaults.arm_errors.touch_sigma, sim::ErrorConfig{}.touch_sigma);
+  EXPECT_EQ(defaults.station_survey.sigma, sim::StationSurveyConfig{}.sigma);
+  EXPECT_EQ(defaults.eye.noise_sigma, sim::EyeConfig{}.noise_sigma);
+  EXPECT_EQ(CanonicalToml(plain).find("[noise]"), std::string::npos);
+}
+
+TEST(CampaignConfigNoiseTest, NegativeNoiseIsRefusedWithItsLine) {
+  const std::vector<std::string> errors = config_test::Errors("[noise]\ntouch_sigma = -0.1\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_THAT(errors[0], ::testing::HasSubstr("t.toml:2"));
+  EXPECT_THAT(errors[0], ::testing::HasSubstr("noise.touch_sigma"));
 }
 
 }  // namespace

@@ -12,9 +12,10 @@ namespace {
 
 TEST(ConfigSchemaTest, DistributionsByKey) {
   CampaignConfig c;
-  EXPECT_EQ(DistributionKeys().size(), 24u);
+  EXPECT_EQ(DistributionKeys().size(), 27u);
   EXPECT_EQ(DistributionKeys().front(), "rock.x");
-  EXPECT_EQ(DistributionKeys().back(), "clutter.y");
+  EXPECT_EQ(DistributionKeys().back(), "noise.image_sigma");
+  EXPECT_FALSE(GetDistribution(c, "noise.touch_sigma").has_value());
   EXPECT_EQ(GetDistribution(c, "rock.half_y"), Distribution::Fixed(0.025));
   EXPECT_FALSE(GetDistribution(c, "rock.mass").has_value());
   EXPECT_FALSE(GetDistribution(c, "rock.colour").has_value());

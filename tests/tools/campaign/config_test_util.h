@@ -62,6 +62,9 @@ inline void ExpectSameSettings(const CampaignConfig& a, const CampaignConfig& b)
     EXPECT_EQ(x.overrides, y.overrides);
   }
   EXPECT_EQ(a.clutter_probability, b.clutter_probability);
+  EXPECT_EQ(a.touch_sigma, b.touch_sigma);
+  EXPECT_EQ(a.station_survey_sigma, b.station_survey_sigma);
+  EXPECT_EQ(a.image_sigma, b.image_sigma);
   ASSERT_EQ(a.sweep.has_value(), b.sweep.has_value());
   if (a.sweep) {
     EXPECT_EQ(a.sweep->key, b.sweep->key);

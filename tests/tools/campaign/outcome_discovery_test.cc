@@ -97,10 +97,12 @@ TEST_F(OutcomeDiscoveryTest, SamplesFollowDiscoverMhtgToml) {
       EXPECT_NEAR(offset[2] / offset[1], 0.04 / 0.05, 1e-12);  // along one motion
       EXPECT_EQ(s.world.injections[0].action, "MOVE-HAND-TO-GRASP");
       EXPECT_EQ(s.world.injections[0].motion, 1);
-    } else if (s.servo_kind == "mhtg-hand-roll") {
-      EXPECT_GE(v.at("rock.half_x"), 0.064);  // a long rock
+    } else if (s.servo_kind == "mhtg-wrist-roll") {
+      EXPECT_GE(v.at("rock.half_x"), 0.07);  // a long rock whose narrow side just fits
+      EXPECT_GE(v.at("rock.half_y"), 0.06);
       EXPECT_LE(std::abs(v.at("camera.offset_x")), 0.01);
-      EXPECT_GE(std::abs(s.world.injections[0].offset[5]), 2.0);
+      EXPECT_GE(std::abs(s.world.injections[0].offset[5]), 0.03);  // a few degrees
+      EXPECT_LE(std::abs(s.world.injections[0].offset[5]), 0.1);
     } else {
       EXPECT_EQ(s.servo_kind, "none");
       EXPECT_TRUE(s.world.injections.empty());
@@ -110,20 +112,29 @@ TEST_F(OutcomeDiscoveryTest, SamplesFollowDiscoverMhtgToml) {
   for (const auto& [kind, count] : kinds) EXPECT_GT(count, 80) << kind;  // 25%, 45%, 30%
 }
 
+// Trial 0 of `config` set up as moa-left-touch: a 6 x 5 x 6 cm rock at (0.6, 0), the head 6 cm
+// off along +y, so the left finger lands on the rock.
+campaign::DiscoverySample LeftTouchSample(const campaign::CampaignConfig& config) {
+  campaign::DiscoverySample sample = campaign::SampleDiscoveryTrial(config, 0);
+  std::map<std::string, double>& v = sample.world.values;
+  v["rock.x"] = 0.6;
+  v["rock.y"] = 0;
+  v["rock.yaw"] = 0;
+  v["rock.half_x"] = 0.03;
+  v["rock.half_y"] = 0.025;
+  v["rock.half_z"] = 0.03;
+  v["camera.offset_x"] = 0;
+  v["camera.offset_y"] = 0.06;
+  v["camera.offset_z"] = 0;
+  for (const char* axis : {"x", "y", "z"}) v[std::string("camera.rotation_") + axis] = 0;
+  return sample;
+}
+
 TEST_F(OutcomeDiscoveryTest, ForcedLeftTouchIsLabelledAndIdentified) {
   // moa-left-touch: the head 6 cm off along +y, so the left finger lands on the rock
   campaign::CampaignConfig config = Config(1);
   config.injections.clear();
-  campaign::DiscoverySample sample = campaign::SampleDiscoveryTrial(config, 0);
-  sample.world.values["rock.x"] = 0.6;
-  sample.world.values["rock.y"] = 0;
-  sample.world.values["rock.yaw"] = 0;
-  sample.world.values["rock.half_x"] = 0.03;
-  sample.world.values["rock.half_y"] = 0.025;
-  sample.world.values["rock.half_z"] = 0.03;
-  sample.world.values["camera.offset_x"] = 0;
-  sample.world.values["camera.offset_y"] = 0.06;
-  sample.world.values["camera.offset_z"] = 0;
+  const campaign::DiscoverySample sample = LeftTouchSample(config);
   const campaign::DiscoveryRecord r =
       campaign::RunDiscoveryTrial(config, sample, MEND_TEST_DATA_DIR, *knowledge_, Model());
   ASSERT_EQ(r.kind, "action-failed") << r.observation.failure << r.fault;
@@ -136,6 +147,35 @@ TEST_F(OutcomeDiscoveryTest, ForcedLeftTouchIsLabelledAndIdentified) {
     EXPECT_EQ(r.observation.tests[i].test, Model().tests[i].name);
   }
   EXPECT_TRUE(r.observation.tests[0].read() && r.observation.tests[0].value);  // HAND-ON-OBJECT
+}
+
+TEST_F(OutcomeDiscoveryTest, ReadingsMoaAndTheChainSeeTheSameFailureState) {
+  // moa-left-touch with the background servo and pot errors of discover-mhtg.toml: every
+  // information-gathering action starts from the failure state with the same error draws, so
+  // MOA's own run of a test reads what the discovery read
+  for (uint64_t seed : {1, 2, 3}) {
+    campaign::CampaignConfig config = Config(seed);
+    config.injections.clear();
+    const campaign::DiscoverySample sample = LeftTouchSample(config);
+    const campaign::DiscoveryRecord r = campaign::RunDiscoveryTrial(
+        config, sample, MEND_TEST_DATA_DIR, *knowledge_, Model(), {}, models_);
+    ASSERT_EQ(r.kind, "action-failed") << r.observation.failure << r.fault;
+    ASSERT_TRUE(r.observation.moa.has_value());
+    int compared = 0;
+    for (const campaign::MoaTestValue& run : r.observation.moa->tests_run) {
+      for (const campaign::TestValue& read : r.observation.tests) {
+        if (read.test != run.test || run.status != "read") continue;
+        EXPECT_EQ(read.value, run.value)
+            << "seed " << seed << " " << run.test << ": " << read.detail;
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 0);
+    ASSERT_TRUE(r.observation.chain.has_value());
+    EXPECT_FALSE(r.observation.chain->explanation.empty());
+    ASSERT_TRUE(r.observation.chain->moa.has_value()) << r.observation.chain->why;
+    EXPECT_EQ(r.observation.chain->moa->identified, r.observation.moa->identified);
+  }
 }
 
 TEST_F(OutcomeDiscoveryTest, CampaignIsDeterministicAndIndependentOfTheThreads) {
@@ -238,6 +278,43 @@ TEST(DiscoveryTablesTest, TabulatesFrequenciesMatricesContradictionsAndAccuracy)
   EXPECT_FALSE(t.min_tests.sufficient);
   EXPECT_TRUE(t.shipped_min_tests.sufficient);
   EXPECT_THAT(t.shipped_min_tests.tests, ElementsAre("A"));
+}
+
+TEST(DiscoveryTablesTest, AllFailuresAnomalyRecallAndChainCountUncataloguedStates) {
+  recovery::OutcomeModel model;
+  model.name = "TOY";
+  model.action = "MOVE-HAND-TO-GRASP";
+  model.outcomes = {"X", "Y"};
+  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}},
+                 {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}}};
+  std::vector<campaign::DiscoveryRecord> records;
+  for (int i = 0; i < 8; ++i) records.push_back(Synthetic(i, "X", true, false, i < 7 ? "X" : "Y"));
+  // four uncatalogued states: MOA calls one an anomaly, two X, one ambiguous
+  records.push_back(Synthetic(8, "uncatalogued", true, true, ""));
+  records.push_back(Synthetic(9, "uncatalogued", true, true, "X"));
+  records.push_back(Synthetic(10, "uncatalogued", true, true, "X"));
+  records.push_back(Synthetic(11, "uncatalogued", true, true, "X|Y"));
+  records.back().observation.moa->result = "ambiguous";
+  // the chain: right on 0..5 (X), reached no MOA on 6 and 7, an anomaly on 8, X on 9
+  for (int i = 0; i < 10; ++i) {
+    campaign::ChainValue chain;
+    if (i != 6 && i != 7) {
+      chain.moa = campaign::MoaValue{i == 8 ? "anomaly" : "identified", i == 8 ? "" : "X", {}, ""};
+    }
+    records[i].observation.chain = chain;
+  }
+  const campaign::DiscoveryTables t = campaign::TabulateDiscovery(records, model);
+  EXPECT_EQ(t.moa_cases, 8);
+  EXPECT_EQ(t.moa_correct, 7);
+  EXPECT_EQ(t.all_cases, 12);
+  EXPECT_EQ(t.all_correct, 8);  // 7 catalogued, and the one anomaly
+  EXPECT_DOUBLE_EQ(t.moa_accuracy_all(), 8.0 / 12);
+  EXPECT_EQ(t.uncatalogued_cases, 4);
+  EXPECT_EQ(t.anomaly_reported, 1);
+  EXPECT_DOUBLE_EQ(t.anomaly_recall(), 0.25);
+  EXPECT_EQ(t.chain_cases, 10);
+  EXPECT_EQ(t.chain_reached_moa, 8);
+  EXPECT_EQ(t.chain_correct, 7);  // 0..5, and the anomaly on 8; X on uncatalogued 9 is wrong
 }
 
 TEST(DiscoveryTablesTest, UncataloguedKindIsTheFirstClauseWithoutNumbers) {

@@ -1,0 +1,49 @@
+// Tests for sim/truth/eye_evaluation.cc's summary: the statistics (nearest-rank median and
+// 95th percentile) and the errors binned by the rock's distance from the head.
+#include "sim/truth/eye_evaluation.h"
+
+#include <gtest/gtest.h>
+
+namespace mend::sim {
+namespace {
+
+PlacementScore Score(double distance, double locate_error, bool lrth, double lrth_error) {
+  PlacementScore score;
+  score.distance = distance;
+  score.located = true;
+  score.locate_error = locate_error;
+  score.lrth = lrth;
+  score.lrth_error = lrth_error;
+  return score;
+}
+
+TEST(EyeEvaluationTest, SummariseGivesTheMedianAndTheNearestRankPercentile) {
+  std::vector<double> values;
+  for (int i = 1; i <= 20; ++i) values.push_back(0.001 * i);
+  const ErrorStats stats = Summarise(values);
+  EXPECT_EQ(stats.count, 20);
+  EXPECT_DOUBLE_EQ(stats.p50_mm, 10);  // rank ceil(0.5 * 20) = 10
+  EXPECT_DOUBLE_EQ(stats.p95_mm, 19);  // rank ceil(0.95 * 20) = 19
+  EXPECT_DOUBLE_EQ(stats.max_mm, 20);
+  EXPECT_NEAR(stats.mean_mm, 10.5, 1e-9);
+}
+
+TEST(EyeEvaluationTest, ErrorsAreBinnedByDistance) {
+  const EyeEvalSummary summary =
+      SummariseEyeEvaluation({Score(1.23, 0.002, true, 0.001), Score(1.27, 0.004, false, 0),
+                              Score(1.41, 0.010, true, 0.003), Score(1.35, 0.006, true, 0.002)},
+                             0.1);
+  ASSERT_EQ(summary.by_distance.size(), 3u);  // 1.2-1.3, 1.3-1.4, 1.4-1.5; no empty bins
+  EXPECT_NEAR(summary.by_distance[0].from, 1.2, 1e-12);
+  EXPECT_NEAR(summary.by_distance[0].to, 1.3, 1e-12);
+  EXPECT_EQ(summary.by_distance[0].locate.count, 2);
+  EXPECT_EQ(summary.by_distance[0].lrth.count, 1);  // one placement had no LRTH answer
+  EXPECT_DOUBLE_EQ(summary.by_distance[0].locate.max_mm, 4);
+  EXPECT_NEAR(summary.by_distance[1].from, 1.3, 1e-12);
+  EXPECT_DOUBLE_EQ(summary.by_distance[1].locate.mean_mm, 6);
+  EXPECT_DOUBLE_EQ(summary.by_distance[2].locate.p95_mm, 10);
+  EXPECT_EQ(summary.locate.count, 4);
+}
+
+}  // namespace
+}  // namespace mend::sim

@@ -1,0 +1,6 @@
+# The include wall between belief (core/, recovery/) and truth (sim/, render/, tools/).
+add_test(NAME include_wall COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/include_wall.sh
+                                   ${PROJECT_SOURCE_DIR})
+add_test(NAME include_wall_self_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/include_wall.sh --self-test)
+set_tests_properties(include_wall include_wall_self_test PROPERTIES LABELS wall)
