@@ -14,8 +14,12 @@ set(MEND_GL_BACKEND "OSMESA" CACHE STRING "Off-screen GL backend: OSMESA or EGL 
 set_property(CACHE MEND_GL_BACKEND PROPERTY STRINGS OSMESA EGL)
 option(MEND_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MEND_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(MEND_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; a build directory of its own)"
-       OFF)
+option(MEND_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies MEND_SANITIZE=ON)" OFF)
+# ON: every target, the test suite included, with AddressSanitizer and UndefinedBehaviorSanitizer
+# (clang preferred; gcc works). thread: ThreadSanitizer instead (not with MEND_FUZZ). A build
+# directory of its own: tools/setup.sh --sanitize makes build-san (ON, with MEND_FUZZ).
+set(MEND_SANITIZE OFF CACHE STRING "Sanitize the whole build: OFF, ON (address+undefined), thread")
+set_property(CACHE MEND_SANITIZE PROPERTY STRINGS OFF ON thread)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -30,10 +34,31 @@ if(MEND_FUZZ)
     message(FATAL_ERROR "mend: MEND_FUZZ needs clang (CC=clang CXX=clang++), not "
                         "${CMAKE_CXX_COMPILER_ID}")
   endif()
-  # every library of this build is instrumented for the fuzzers and checked by ASan and UBSan
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
+  if(MEND_SANITIZE STREQUAL "thread")
+    message(FATAL_ERROR "mend: MEND_FUZZ uses ASan and UBSan; it cannot go with "
+                        "MEND_SANITIZE=thread")
+  endif()
+  # every library of this build is instrumented for the fuzzers (coverage only: the programs
+  # and test binaries link no libFuzzer, only the fuzz targets do)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+set(_mend_sanitizers "")
+if(MEND_SANITIZE STREQUAL "thread")
+  set(_mend_sanitizers -fsanitize=thread)
+elseif(MEND_SANITIZE OR MEND_FUZZ)
+  set(_mend_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+if(_mend_sanitizers)
+  # -O1 (after the build type's -O3) and line tables only: readable stacks at a bearable cost.
+  # Third-party libraries (MuJoCo, OpenCV, Mesa) stay uninstrumented; the suppressions for
+  # them (tools/sanitizer/) are compiled into every program, below.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(_mend_debug_info -gline-tables-only)
+  else()
+    set(_mend_debug_info -g1)
+  endif()
+  add_compile_options(${_mend_sanitizers} -fno-omit-frame-pointer -O1 ${_mend_debug_info})
+  add_link_options(${_mend_sanitizers})
 endif()
 
 # where the binary finds mjcf/ and core/knowledge/ when no flag or MEND_DATA_DIR says otherwise
@@ -56,6 +81,31 @@ endif()
 if(MEND_FUZZ)
   enable_testing()
   add_subdirectory(fuzz)
+endif()
+
+# every program of a sanitizer build carries the runtimes' defaults and the suppressions of
+# tools/sanitizer/, so that tests, the mend processes they start and runs by hand all use them
+if(_mend_sanitizers)
+  file(READ tools/sanitizer/lsan.supp MEND_LSAN_SUPPRESSIONS)
+  file(READ tools/sanitizer/tsan.supp MEND_TSAN_SUPPRESSIONS)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tools/sanitizer/lsan.supp
+                                                                 tools/sanitizer/tsan.supp)
+  configure_file(tools/sanitizer/sanitizer_options.cc.in sanitizer_options.cc @ONLY)
+  add_library(mend_sanitizer_options OBJECT ${CMAKE_BINARY_DIR}/sanitizer_options.cc)
+  function(mend_add_sanitizer_options dir)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(target IN LISTS targets)
+      get_target_property(type ${target} TYPE)
+      if(type STREQUAL "EXECUTABLE")
+        target_sources(${target} PRIVATE $<TARGET_OBJECTS:mend_sanitizer_options>)
+      endif()
+    endforeach()
+    get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+    foreach(subdir IN LISTS subdirs)
+      mend_add_sanitizer_options(${subdir})
+    endforeach()
+  endfunction()
+  mend_add_sanitizer_options(${CMAKE_SOURCE_DIR})
 endif()
 
 install(DIRECTORY mjcf DESTINATION share/mend)

@@ -142,6 +142,11 @@ std::vector<SourceText> ReadKnowledgeFiles(const std::vector<std::string>& paths
       continue;
     }
     for (SourceText& file : ReadTextFiles({path}, kMaxKnowledgeFileBytes, diagnostics)) {
+      // a file given to be read that holds nothing is a mistake (a wrong or truncated file)
+      if (file.text.find_first_not_of(" \t\n") == std::string::npos) {
+        diagnostics->push_back(MakeError(SourceLocation{path, 0, 0}, "the file is empty"));
+        continue;
+      }
       files.push_back(std::move(file));
     }
   }

@@ -27,8 +27,8 @@ struct Knowledge {
 Parsed<Knowledge> LoadKnowledgeFiles(const std::vector<std::string>& paths, bool require_kb = true);
 
 // Reads (ReadTextFile) each of `paths` that is a .kb or .plan file; the others come back with
-// no text, for LoadKnowledgeTexts to report as of an unknown kind. What cannot be read is
-// reported in `diagnostics` and left out.
+// no text, for LoadKnowledgeTexts to report as of an unknown kind. What cannot be read, and a
+// file that is empty (or only white space), is reported in `diagnostics` and left out.
 std::vector<SourceText> ReadKnowledgeFiles(const std::vector<std::string>& paths,
                                            std::vector<Diagnostic>* diagnostics);
 

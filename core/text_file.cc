@@ -54,6 +54,12 @@ std::string ByteCount(std::size_t bytes) {
   return text;
 }
 
+std::string NotRegularFileReason(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) return std::strerror(errno);
+  return S_ISREG(info.st_mode) ? "" : KindOf(info.st_mode);
+}
+
 Parsed<std::string> ReadTextFile(const std::string& path, std::size_t max_bytes, TextMode mode) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {

@@ -43,6 +43,11 @@ enum class TextMode { kNormalise, kBytes };
 Parsed<std::string> ReadTextFile(const std::string& path, std::size_t max_bytes,
                                  TextMode mode = TextMode::kNormalise);
 
+// Why the file at `path` cannot be read as a regular file ("No such file or directory", "it is
+// a directory", "it is a FIFO (named pipe), not a regular file"), or "" when it can; opens
+// nothing, so a FIFO cannot block. For readers of files other than text (MJCF scenes).
+std::string NotRegularFileReason(const std::string& path);
+
 // ReadTextFile for each of `paths`, in order; the files that could not be read are left out
 // and their diagnostics added to `diagnostics`.
 std::vector<SourceText> ReadTextFiles(const std::vector<std::string>& paths, std::size_t max_bytes,

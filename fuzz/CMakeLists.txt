@@ -1,6 +1,6 @@
-# libFuzzer targets, one per parser (-DMEND_FUZZ=ON, clang only, in a build of its own, e.g.
-#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DMEND_FUZZ=ON
-#   ninja -C build-fuzz mend_fuzzers && ctest --test-dir build-fuzz -L fuzz
+# libFuzzer targets, one per parser (-DMEND_FUZZ=ON, clang only; in the sanitizer build, e.g.
+#   CC=clang CXX=clang++ cmake -S . -B build-san -G Ninja -DMEND_SANITIZE=ON -DMEND_FUZZ=ON
+#   ninja -C build-san mend_fuzzers && ctest --test-dir build-san -L fuzz
 # ). Each links the parser libraries only (no MuJoCo, OpenCV or GL). The CTest label `fuzz`
 # runs each on its seed corpus (fuzz/corpus/TARGET/, the crashers of issue 12 among them) and
 # then for MEND_FUZZ_SECONDS; a crash, leak, timeout or out-of-memory fails the test.

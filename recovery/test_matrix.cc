@@ -97,6 +97,11 @@ bool Parser::Fail(int line, int column, const std::string& message) {
   return false;
 }
 
+// Names are printed and written to JSON: UTF-8 text without control bytes.
+bool IsPrintable(const std::string& name) {
+  return core::EscapeControlBytes(name) == name;
+}
+
 bool Parser::ParseHeader(const Row& row) {
   std::set<std::string> names;
   for (size_t i = 1; i < row.cells.size(); ++i) {
@@ -107,6 +112,11 @@ bool Parser::ParseHeader(const Row& row) {
       continue;
     }
     if (cell.text.empty()) return Fail(row.line, cell.column, "empty outcome name");
+    if (!IsPrintable(cell.text)) {
+      return Fail(
+          row.line, cell.column,
+          "outcome name " + QuoteInput(cell.text) + " is not UTF-8 text without control bytes");
+    }
     if (!names.insert(cell.text).second) {
       return Fail(row.line, cell.column, "duplicate outcome " + QuoteInput(cell.text));
     }
@@ -123,6 +133,10 @@ bool Parser::ParseHeader(const Row& row) {
 bool Parser::ParseTestRow(const Row& row) {
   const Cell& name = row.cells[0];
   if (name.text.empty()) return Fail(row.line, name.column, "empty test name");
+  if (!IsPrintable(name.text)) {
+    return Fail(row.line, name.column,
+                "test name " + QuoteInput(name.text) + " is not UTF-8 text without control bytes");
+  }
   if (!test_names_.insert(name.text).second) {
     return Fail(row.line, name.column, "duplicate test " + QuoteInput(name.text));
   }

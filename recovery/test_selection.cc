@@ -77,10 +77,12 @@ double TotalCost(const TestMatrix& matrix, const std::vector<int>& tests) {
 // Depth-first branch and bound; `allowed_` shrinks as branches are closed.
 class BranchAndBound {
  public:
-  BranchAndBound(const TestMatrix& matrix, const Cover& cover, int64_t node_limit)
+  BranchAndBound(const TestMatrix& matrix, const Cover& cover, int64_t node_limit,
+                 const SearchProgress& progress)
       : matrix_(matrix),
         cover_(cover),
         node_limit_(node_limit),
+        progress_(progress),
         allowed_(matrix.NumTests(), true) {}
 
   void Run(const TestSelection& incumbent, double root_bound) {
@@ -103,6 +105,7 @@ class BranchAndBound {
   const TestMatrix& matrix_;
   const Cover& cover_;
   int64_t node_limit_;
+  const SearchProgress& progress_;
   std::vector<bool> allowed_;
   std::vector<int> chosen_;
   std::vector<int> best_;
@@ -139,6 +142,7 @@ int BranchAndBound::PairToBranchOn(const PairSet& uncovered) const {
 
 void BranchAndBound::Search(const PairSet& uncovered, double cost) {
   if (++nodes_ > node_limit_) return;
+  if (progress_ && nodes_ % kProgressNodes == 0) progress_(nodes_, best_cost_);
   int uncovered_count = Count(uncovered);
   if (uncovered_count == 0) {
     if (cost < best_cost_ - kEpsilon) {
@@ -257,10 +261,11 @@ TestSelection GreedyTestSet(const TestMatrix& matrix) {
   return selection;
 }
 
-TestSelection MinimumTestSet(const TestMatrix& matrix, int64_t node_limit) {
+TestSelection MinimumTestSet(const TestMatrix& matrix, int64_t node_limit,
+                             const SearchProgress& progress) {
   TestSelection greedy = GreedyTestSet(matrix);
   Cover cover = BuildCover(matrix);
-  BranchAndBound search(matrix, cover, node_limit);
+  BranchAndBound search(matrix, cover, node_limit, progress);
   search.Run(greedy, greedy.lower_bound);
   TestSelection selection;
   selection.tests = search.best();

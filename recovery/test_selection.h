@@ -5,6 +5,7 @@
 #define MEND_RECOVERY_TEST_SELECTION_H_
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -50,8 +51,12 @@ struct TestSelection {
 // cheapest cost per pair of a test still allowed; at the root also ceil(log2 q) times the
 // cheapest cost, for q outcomes that are pairwise separable (Log2LowerBound). Starts from the
 // greedy answer. Stops after `node_limit` nodes with the best found so far (then `optimal` may be
-// false).
-TestSelection MinimumTestSet(const TestMatrix& matrix, int64_t node_limit = 50'000'000);
+// false). `progress` (may be empty) is called every kProgressNodes nodes with the nodes visited
+// and the cost of the best set so far.
+inline constexpr int64_t kProgressNodes = int64_t{1} << 16;
+using SearchProgress = std::function<void(int64_t nodes, double best_cost)>;
+TestSelection MinimumTestSet(const TestMatrix& matrix, int64_t node_limit = 50'000'000,
+                             const SearchProgress& progress = {});
 
 // Greedy set cover: repeatedly the test with the most newly separated pairs per cost, then
 // redundant tests removed. Guarantee: cost <= H(p) * optimum <= (1 + 2 ln n) * optimum, p

@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 
 #include <cstdlib>
+#include <opencv2/core/utility.hpp>
 #include <mutex>
 #include <vector>
 
@@ -23,10 +24,18 @@ namespace {
 // worker threads are the parallelism, and llvmpipe's own threads (as many as cores, per
 // context) oversubscribe the machine. Measured on 2 cores: --jobs 2 gave 1.48x the
 // throughput of --jobs 1 with llvmpipe's threads, 1.82x without (bench/campaign).
-// Once per process, before the first context: the other threads wait here for it.
+// OpenCV likewise runs in the calling thread only: its parallel_for_ treats a call made while
+// another thread is inside one as nested and runs it whole, so with several workers how an
+// image is split into stripes (connected components, for one, are labelled per stripe and then
+// merged) would depend on timing and on the machine's core count, and so might LOCATE's answer.
+// Once per process, before the first context (every thread makes one before its first image):
+// the other threads wait here for it.
 void OneRasterizerThread() {
   static std::once_flag once;
-  std::call_once(once, [] { setenv("LP_NUM_THREADS", "1", /*overwrite=*/0); });
+  std::call_once(once, [] {
+    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+    cv::setNumThreads(1);
+  });
 }
 
 }  // namespace

@@ -6,14 +6,17 @@
 #   tools/setup.sh --gl egl        build with the EGL (surfaceless) off-screen backend
 #   tools/setup.sh --no-install    only configure and build
 #   tools/setup.sh --build-dir B   build somewhere else
-#   tools/setup.sh --fuzz          also build the libFuzzer targets (clang) into build-fuzz/
+#   tools/setup.sh --jobs N        build with N jobs (default: the number of cores)
+#   tools/setup.sh --sanitize      also build build-san/ (clang): the test suite with ASan and
+#                                  UBSan, and the libFuzzer targets (ctest --test-dir build-san)
+#   tools/setup.sh --fuzz          the same as --sanitize (the fuzz targets live in build-san/)
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build"
 gl=OSMESA
 install=1
-fuzz=0
+sanitize=0
 jobs=$(nproc 2>/dev/null || echo 2)
 
 die() { echo "setup.sh: error: $*" >&2; exit 1; }
@@ -22,10 +25,10 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --gl) [ $# -ge 2 ] || die "--gl needs osmesa or egl"; gl=$(echo "$2" | tr a-z A-Z); shift 2 ;;
     --no-install) install=0; shift ;;
-    --fuzz) fuzz=1; shift ;;
+    --sanitize|--fuzz) sanitize=1; shift ;;
     --build-dir) [ $# -ge 2 ] || die "--build-dir needs a directory"; build_dir=$2; shift 2 ;;
     --jobs) [ $# -ge 2 ] || die "--jobs needs a number"; jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
 done
@@ -82,13 +85,20 @@ echo "setup.sh: building with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs" || die "the build failed (see above)"
 echo "setup.sh: done; the mend binary is $build_dir/tools/mend"
 
-if [ "$fuzz" = 1 ]; then
+if [ "$sanitize" = 1 ]; then
   command -v clang++ >/dev/null || die "clang++ not found (install the 'clang' package)"
-  fuzz_dir="$here/build-fuzz"
-  echo "setup.sh: configuring $fuzz_dir (clang, libFuzzer with ASan and UBSan)"
-  CC=clang CXX=clang++ cmake -S "$here" -B "$fuzz_dir" "${generator[@]}" \
-    -DCMAKE_BUILD_TYPE=Release -DMEND_FUZZ=ON -DMEND_BUILD_TESTS=OFF -DMEND_BUILD_BENCH=OFF \
-    >/dev/null || die "CMake configuration of the fuzz build failed (see above)"
-  cmake --build "$fuzz_dir" --target mend_fuzzers -j "$jobs" || die "the fuzz build failed"
-  echo "setup.sh: fuzz targets in $fuzz_dir/fuzz (ctest --test-dir $fuzz_dir -L fuzz)"
+  # one clang build for both: the test suite under ASan and UBSan, and the libFuzzer targets
+  san_dir="$here/build-san"
+  san_generator=("${generator[@]}")
+  if [ -f "$san_dir/CMakeCache.txt" ] && [ ${#san_generator[@]} -gt 0 ] \
+     && ! grep -q "CMAKE_GENERATOR:INTERNAL=Ninja" "$san_dir/CMakeCache.txt"; then
+    san_generator=()
+  fi
+  echo "setup.sh: configuring $san_dir (clang, ASan and UBSan, libFuzzer targets, GL backend $gl)"
+  CC=clang CXX=clang++ cmake -S "$here" -B "$san_dir" "${san_generator[@]}" \
+    -DCMAKE_BUILD_TYPE=Release -DMEND_SANITIZE=ON -DMEND_FUZZ=ON -DMEND_BUILD_BENCH=OFF \
+    -DMEND_GL_BACKEND="$gl" >/dev/null || die "CMake configuration of build-san failed (see above)"
+  cmake --build "$san_dir" -j "$jobs" || die "the sanitizer build failed (see above)"
+  echo "setup.sh: sanitizer build in $san_dir (ctest --test-dir $san_dir -LE 'slurm|heavy';"
+  echo "setup.sh: its fuzz targets alone: ctest --test-dir $san_dir -L fuzz)"
 fi

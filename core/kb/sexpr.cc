@@ -82,8 +82,14 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
                               DiagnosticSink* sink) {
   std::vector<SExpr> forms;
   std::vector<SExpr> open;  // the lists being read, outermost first
-  int skipped_depth = 0;    // > 0 inside a list nested too deep, which is left out
+  int skipped_depth = 0;    // > 0 inside a list nested too deep
+  bool too_deep = false;    // the form being read nests too deep: it is left out whole, so that
+                            // its one error is not followed by others about its shape
   Cursor cursor(text);
+  auto finish_form = [&](SExpr form) {
+    if (!too_deep) forms.push_back(std::move(form));
+    too_deep = false;
+  };
   auto close_all_open = [&]() {
     sink->Error(LocationOf(open.front(), file), "unbalanced parentheses: this '(' is never closed");
     while (open.size() > 1) {
@@ -91,7 +97,7 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
       open.pop_back();
       open.back().items.push_back(std::move(inner));
     }
-    forms.push_back(std::move(open.back()));
+    finish_form(std::move(open.back()));
     open.clear();
     skipped_depth = 0;
   };
@@ -103,11 +109,12 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
       if (!open.empty() && column == 1) close_all_open();
       cursor.Advance();
       if (skipped_depth > 0 || open.size() >= static_cast<std::size_t>(kMaxNestingDepth)) {
-        if (skipped_depth++ == 0) {
+        if (skipped_depth++ == 0 && !too_deep) {
           sink->Error(SourceLocation{file, line, column}, "lists nest more than " +
                                                               std::to_string(kMaxNestingDepth) +
-                                                              " deep here; this list is left out");
+                                                              " deep here; the form is left out");
         }
+        too_deep = true;
         continue;
       }
       SExpr list;
@@ -129,7 +136,7 @@ std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file,
       SExpr done = std::move(open.back());
       open.pop_back();
       if (open.empty()) {
-        forms.push_back(std::move(done));
+        finish_form(std::move(done));
       } else {
         open.back().items.push_back(std::move(done));
       }

@@ -28,8 +28,9 @@ struct SExpr {
 // core/text_file.h). Unbalanced parentheses are reported and recovered from: a stray ')' is
 // skipped, and a '(' in column 1 while a form is still open closes that form (reported at its
 // unclosed '('), so one typo does not swallow the rest of the file. Atoms at top level are
-// reported too. A list nested more than kMaxNestingDepth deep is reported at its '(' and left
-// out (with all it holds); reading stops when `sink` is full.
+// reported too. A list nested more than kMaxNestingDepth deep is reported at its '(' and the
+// top-level form that holds it is left out (one error, not one more for each thing the form
+// then lacks); reading stops when `sink` is full.
 std::vector<SExpr> ReadSExprs(std::string_view text, const std::string& file, DiagnosticSink* sink);
 
 // As above, with a sink of its own over `diagnostics` (sorted when done).

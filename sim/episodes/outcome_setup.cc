@@ -162,7 +162,7 @@ OutcomeSetup Judge(const World& world, const Geoms& g, int body, OutcomeCase out
 OutcomeSetup SetUpOutcome(World* world, OutcomeCase outcome, const std::string& rock_body) {
   world->ResetToHome();
   const Geoms g = FindGeoms(*world, rock_body);
-  const int body = RequireBody(world->model(), rock_body, world->path());
+  const int body = RequireRock(world->model(), rock_body, world->path());
   ErrorSources no_errors;
   MujocoArm arm(world, &no_errors);
   if (outcome == OutcomeCase::kSlideOutPositive)

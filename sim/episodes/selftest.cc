@@ -27,7 +27,7 @@ SelftestResult RunScriptedPick(World* world, const std::string& rock_body, doubl
                                std::ostream& log) {
   SelftestResult result;
   world->ResetToHome();
-  const int rock = RequireBody(world->model(), rock_body, world->path());
+  const int rock = RequireRock(world->model(), rock_body, world->path());
   const core::Vec3 rest = TrueBodyPosition(*world, rock);
   ErrorSources no_errors;
   MujocoArm arm(world, &no_errors);

@@ -33,6 +33,10 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   if (!config.args.empty()) {
     start.body = BodyName(config.args[0]);
     const int body = mj_name2id(world.model(), mjOBJ_BODY, start.body.c_str());
+    // a rock must be free to move: bad input before any step, not a trial that cannot lift it
+    if (body >= 0 && start.body.rfind("rock", 0) == 0) {
+      RequireRock(world.model(), start.body, config.scene);
+    }
     if (body >= 0) {
       ApplyRockVariation(&world, body, config.rock);
       if (config.rock_pose) PlaceRock(&world, body, *config.rock_pose);
@@ -70,6 +74,7 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   result.score = ScoreTask(world, config.plan, config.args, start);
   result.simulated_seconds = world.data()->time - started;
   result.fault = world.fault();
+  result.stopped = world.stopped();
   result.fired_injections = injector.fired();
   return result;
 }

@@ -61,7 +61,8 @@ struct TrialResult {
   core::ExecutionTrace trace;  // the final execution trace
   TaskScore score;             // ground truth's view, for scoring only
   double simulated_seconds = 0;
-  std::string fault;                             // a simulation fault, if the physics failed
+  std::string fault;     // a simulation fault, if the physics failed
+  bool stopped = false;  // the fault is a World::Stop (a trial limit), not the physics
   std::vector<FiredInjection> fired_injections;  // the action servo injections armed
 };
 

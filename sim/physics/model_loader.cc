@@ -3,14 +3,13 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <regex>
 
+#include "core/text_file.h"
 #include "sim/physics/mujoco_errors.h"
 
 namespace mend::sim {
@@ -78,9 +77,9 @@ ModelCache& Cache() {
 
 ModelPtr LoadModel(const std::string& path) {
   InstallMujocoHandlers();
-  std::ifstream probe(path);
-  if (!probe) {
-    throw ModelError(path + ": error: cannot open model file: " + std::strerror(errno));
+  // not opened before it is known to be a regular file: a FIFO would block
+  if (const std::string why = core::NotRegularFileReason(path); !why.empty()) {
+    throw ModelError(path + ": error: cannot open model file: " + why);
   }
   // an included file's change is not seen: scenes change between runs, not within one
   std::error_code ec;

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "sim/physics/model_loader.h"
@@ -75,9 +76,15 @@ RobotIndex ResolveRobotIndex(const mjModel* model, const std::string& model_path
     }
   }
   if (!r.missing().empty()) {
+    // the first few: a scene that is not a robot scene at all lacks some fifty
+    constexpr size_t kShown = 4;
+    const std::vector<std::string>& missing = r.missing();
     std::string message = model_path + ": error: the model lacks ";
-    for (size_t i = 0; i < r.missing().size(); ++i) {
-      message += (i ? "; " : "") + r.missing()[i];
+    for (size_t i = 0; i < std::min(missing.size(), kShown); ++i) {
+      message += (i ? "; " : "") + missing[i];
+    }
+    if (missing.size() > kShown) {
+      message += "; and " + std::to_string(missing.size() - kShown) + " more";
     }
     throw ModelError(message + " (names are listed in mjcf/README.md)");
   }
@@ -90,6 +97,16 @@ int RequireBody(const mjModel* model, const std::string& name, const std::string
     throw ModelError(model_path + ": error: the model has no body '" + name + "'");
   }
   return id;
+}
+
+int RequireRock(const mjModel* model, const std::string& name, const std::string& model_path) {
+  const int body = RequireBody(model, name, model_path);
+  const int joint = model->body_jntadr[body];
+  if (joint < 0 || model->jnt_type[joint] != mjJNT_FREE) {
+    throw ModelError(model_path + ": error: the rock body '" + name +
+                     "' has no free joint (<freejoint/>; mjcf/README.md)");
+  }
+  return body;
 }
 
 }  // namespace mend::sim

@@ -46,6 +46,10 @@ RobotIndex ResolveRobotIndex(const mjModel* model, const std::string& model_path
 // The id of body `name` in `model`, or throws ModelError naming the file and the body.
 int RequireBody(const mjModel* model, const std::string& name, const std::string& model_path);
 
+// RequireBody for a rock: its first joint must be a free joint (rocks are placed, pushed and
+// lifted through it), or throws ModelError naming the file and the body.
+int RequireRock(const mjModel* model, const std::string& name, const std::string& model_path);
+
 }  // namespace mend::sim
 
 #endif  // MEND_SIM_PHYSICS_ROBOT_INDEX_H_

@@ -20,7 +20,7 @@ World::~World() {
 
 void World::ResetToHome(double settle_s) {
   mj_resetData(model_.get(), data_);
-  fault_.clear();
+  fault_ = stop_;
   const std::array<double, kServoCount> offsets = set_points_.pot_offset;
   set_points_ = ServoSetPoints{};
   set_points_.pot_offset = offsets;
@@ -40,6 +40,11 @@ void World::SetPotOffsets(const std::array<double, kServoCount>& offsets) {
   set_points_.pot_offset = offsets;
 }
 
+void World::Stop(const std::string& reason) {
+  if (stop_.empty()) stop_ = reason.empty() ? std::string("stopped") : reason;
+  fault_ = stop_;
+}
+
 bool World::Step() {
   if (!fault_.empty()) return false;
   const int bad_before = data_->warning[mjWARN_BADQACC].number +
@@ -56,8 +61,15 @@ bool World::Step() {
                         data_->warning[mjWARN_BADQPOS].number +
                         data_->warning[mjWARN_BADQVEL].number;
   if (bad_after != bad_before) {
-    fault_ = "simulation became unstable at t=" + std::to_string(data_->time) +
-             " s (MuJoCo reset the state after a bad position, velocity or acceleration)";
+    // MuJoCo has reset the state (data_->time is 0 now); its warning says where and when
+    std::string said;
+    for (const std::string& warning : TakeMujocoWarnings()) {
+      said += (said.empty() ? "" : "; ") + warning;
+    }
+    fault_ =
+        "simulation became unstable (MuJoCo reset the state after a bad position, velocity "
+        "or acceleration)" +
+        (said.empty() ? std::string() : ": MuJoCo: " + said);
     return false;
   }
   if (step_hook_) step_hook_();

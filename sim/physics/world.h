@@ -62,6 +62,11 @@ class World {
   // Empty while the simulation is valid; otherwise what went wrong.
   const std::string& fault() const { return fault_; }
 
+  // Ends the simulation for good (a trial's limit on simulated or wall time ran out): every
+  // later Step fails and fault() is `reason`, resets included. The first reason stays.
+  void Stop(const std::string& reason);
+  bool stopped() const { return !stop_.empty(); }
+
  private:
   std::string path_;
   ModelPtr model_;
@@ -69,6 +74,7 @@ class World {
   RobotIndex index_;
   ServoSetPoints set_points_;
   std::string fault_;
+  std::string stop_;
   std::function<void()> step_hook_;
 };
 

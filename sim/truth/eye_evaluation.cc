@@ -119,7 +119,7 @@ ErrorStats Summarise(const std::vector<double>& values) {
 }
 
 PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int index) {
-  const int body = RequireBody(world->model(), config.rock, world->path());
+  const int body = RequireRock(world->model(), config.rock, world->path());
   const int geom = world->model()->body_geomadr[body];
   std::string object = config.rock;
   std::transform(object.begin(), object.end(), object.begin(), ::toupper);

@@ -307,7 +307,7 @@ TEST(OutcomeModelParserTest, DeepNestingIsADiagnosticNotAStackOverflow) {
   EXPECT_THAT(errors, ::testing::Contains(
                           "m.kb:1:1: error: unbalanced parentheses: this '(' is never closed"));
   EXPECT_THAT(errors, ::testing::Contains("m.kb:1:95: error: lists nest more than 64 deep here; "
-                                          "this list is left out"));
+                                          "the form is left out"));
 }
 
 TEST(OutcomeModelParserTest, CostMustBeAFiniteNumber) {

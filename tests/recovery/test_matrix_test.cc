@@ -113,8 +113,13 @@ TEST(TestMatrixTest, NanInfiniteAndOutOfRangeNumbersAreRefused) {
 }
 
 TEST(TestMatrixTest, ControlBytesAndLongCellsAreEscapedAndCut) {
-  EXPECT_EQ(ParseTestMatrix("x,A,B\nT\x1b,1,\x07\n", "m.csv").error,
-            R"(m.csv:2:6: error: entry '\x07' for test 'T\x1b' is not 1, -1 or 0)");
+  EXPECT_EQ(ParseTestMatrix("x,A,B\nT,1,\x07\n", "m.csv").error,
+            R"(m.csv:2:5: error: entry '\x07' for test 'T' is not 1, -1 or 0)");
+  // names are printed and written to JSON: a control byte or invalid UTF-8 in one is refused
+  EXPECT_EQ(ParseTestMatrix("x,A,B\nT\x1b,1,-1\n", "m.csv").error,
+            R"(m.csv:2:1: error: test name 'T\x1b' is not UTF-8 text without control bytes)");
+  EXPECT_EQ(ParseTestMatrix("x,A\xff,B\nT,1,-1\n", "m.csv").error,
+            R"(m.csv:1:3: error: outcome name 'A\xff' is not UTF-8 text without control bytes)");
   const std::string cell(100000, '9');
   EXPECT_EQ(ParseTestMatrix("x,A\nT," + cell + "\n", "m.csv").error,
             "m.csv:2:3: error: entry '" + std::string(core::kMaxQuotedBytes, '9') +

@@ -12,3 +12,4 @@ mend_add_test(sim_rock_variation_test SOURCES rock_variation_test.cc LIBS mend_s
 mend_add_test(sim_pot_offset_eye_test SOURCES pot_offset_eye_test.cc LIBS mend_sim)
 mend_add_test(sim_station_survey_test SOURCES station_survey_test.cc LIBS mend_sim)
 mend_add_test(sim_eye_evaluation_test SOURCES eye_evaluation_test.cc LIBS mend_sim)
+mend_add_test(sim_world_fault_test SOURCES world_fault_test.cc LIBS mend_sim)

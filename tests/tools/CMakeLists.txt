@@ -25,7 +25,27 @@ mend_add_test(tools_discover_cli_test SOURCES discover_cli_test.cc LIBS mend_cli
 target_compile_definitions(tools_discover_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_discover_cli_test mend)
 add_subdirectory(campaign)
-mend_add_test(tools_campaign_cli_test SOURCES campaign_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+# heavy: each SmokeCampaign case runs the whole smoke campaign (30 trials x 6 policies) in a
+# process of its own: 115-182 s each under ASan, 884 s of the 2,109 s the sanitizer suite's
+# tests took together, and 270 of its 1,180 CPU seconds (2 shared cores, 2026-12-22). The
+# sanitizer run of .ci/run leaves them out (-LE 'slurm|heavy'); the campaign code still runs
+# under ASan there in the shard, resume, SIGINT, --jobs and kill-and-resume tests (smaller
+# campaigns), and the normal build runs these too.
+mend_add_test(tools_campaign_cli_test SOURCES campaign_cli_test.cc LIBS nlohmann_json::nlohmann_json
+              HEAVY "SmokeCampaign.*")
 target_include_directories(tools_campaign_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tools_campaign_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_campaign_cli_test mend)
+# Script tests of the mend binary on the smoke campaign: NAME runs NAME.sh MEND CONFIG WORKDIR.
+# Heavy (whole campaigns): left out of the sanitizer build's run.
+function(mend_add_campaign_script_test name timeout)
+  add_test(NAME tools_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:mend>
+                   ${PROJECT_SOURCE_DIR}/bench/campaigns/smoke.toml ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(tools_${name} PROPERTIES TIMEOUT ${timeout} LABELS heavy
+                       ENVIRONMENT "MEND_DATA_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+# five SIGKILLs at random moments of a campaign, each resumed: the bytes of an uninterrupted run
+mend_add_campaign_script_test(kill_resume_test 900)
+# discovery and campaign bytes for --jobs 1, 2 and 8
+mend_add_campaign_script_test(jobs_determinism_test 1200)

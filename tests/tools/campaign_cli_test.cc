@@ -310,6 +310,33 @@ TEST(CampaignResumeTest, ResumeWithAnotherConfigIsRefused) {
   EXPECT_THAT(again.output, HasSubstr("already holds a campaign's results; use --resume"));
 }
 
+TEST(CampaignResumeTest, ResumeOfAnotherBuildsDirectoryIsRefused) {
+  const fs::path dir = TempDir("provenance");
+  ASSERT_EQ(RunMend("campaign --config " + kSmoke +
+                    " --trials 2 --policy none --no-pictures --out " + dir.string())
+                .exit_code,
+            0);
+  const json provenance = json::parse(Read(dir / "provenance.json"));
+  EXPECT_EQ(json::parse(Read(dir / "summary.json"))["provenance"], provenance);
+  // the directory of a build whose knowledge base differed
+  json other = provenance;
+  other["knowledge"] = "0123456789abcdef";
+  std::ofstream(dir / "provenance.json") << other.dump(2) << "\n";
+  const std::string before = Read(dir / "results.jsonl");
+  const testing::CliResult resumed =
+      RunMend("campaign --config " + kSmoke + " --trials 2 --policy none --no-pictures --resume " +
+              "--out " + dir.string());
+  EXPECT_EQ(resumed.exit_code, 2);
+  EXPECT_THAT(resumed.output, HasSubstr("provenance.json: made by another build or model "
+                                        "(knowledge: \"0123456789abcdef\" there"));
+  EXPECT_EQ(Read(dir / "results.jsonl"), before);
+  fs::remove(dir / "provenance.json");
+  EXPECT_THAT(RunMend("campaign --config " + kSmoke +
+                      " --trials 2 --policy none --no-pictures --resume --out " + dir.string())
+                  .output,
+              HasSubstr("has no readable provenance.json"));
+}
+
 TEST(CampaignConfigErrorTest, NamesFileLineAndKeyAndWritesNothing) {
   const fs::path dir = TempDir("bad_config");
   const fs::path config = TempDir("bad.toml");

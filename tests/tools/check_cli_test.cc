@@ -105,7 +105,7 @@ TEST_F(CheckCliTest, DeeplyNestedKnowledgeAndOutcomeFilesAreBadInputNotACrash) {
   auto result = RunMend("check '" + kb + "'");
   EXPECT_EQ(result.exit_code, 2) << result.output;  // was SIGSEGV
   EXPECT_THAT(result.output,
-              HasSubstr(kb + ":1:79: error: lists nest more than 64 deep here; this list is left "
+              HasSubstr(kb + ":1:79: error: lists nest more than 64 deep here; the form is left "
                              "out\n"));
   const std::string model =
       Write("deep_model.kb", "(OUTCOME-MODEL M (ACTION A ()) " + std::string(50000, '(') + "\n");

@@ -32,9 +32,13 @@ std::string ReadText(const std::string& path) {
 
 TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
   const std::string out = TempDir() + "/small";
+  // a snapshot of an earlier run into the same directory
+  std::filesystem::create_directories(out + "/snapshots");
+  std::ofstream(out + "/snapshots/stale.png") << "old";
   auto result = RunMend(
       "discover --action move-hand-to-grasp --trials 4 --seed 5 --jobs 2 --out '" + out + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/snapshots/stale.png"));
   EXPECT_THAT(result.output, HasSubstr("discover: 4/4 trials ("));
   EXPECT_THAT(result.output, HasSubstr("moa_accuracy: "));
   const nlohmann::json json = nlohmann::json::parse(ReadText(out + "/discovery.json"));
@@ -86,14 +90,14 @@ TEST(DiscoverCliTest, TooFewTrialsIsBadInput) {
   auto result =
       RunMend("discover --action move-hand-to-grasp --trials 0 --out '" + TempDir() + "/zero'");
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("--trials 0: must be at least 1"));
+  EXPECT_THAT(result.output, HasSubstr("--trials: '0' is out of range 1..10000000"));
 }
 
 TEST(DiscoverCliTest, BadJobsIsBadInput) {
   auto result = RunMend("discover --action move-hand-to-grasp --trials 1 --jobs 0 --out '" +
                         TempDir() + "/jobs'");
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("--jobs 0: must be at least 1"));
+  EXPECT_THAT(result.output, HasSubstr("--jobs: '0' is out of range 1..2147483647"));
 }
 
 TEST(DiscoverCliTest, OutputThatIsAFileIsBadInputAndLeftAlone) {

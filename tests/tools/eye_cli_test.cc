@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <thread>
 
 #include "tests/tools/cli_runner.h"
 
@@ -17,6 +19,7 @@ namespace mend::tools {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::RunMend;
 
 std::string TempDir(const std::string& name) {
@@ -40,9 +43,12 @@ TEST(EyeCliTest, EyeEvalRejectsBadInput) {
   r = RunMend("eye-eval --calibration-error -0.01");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("--calibration-error"));
-  r = RunMend("eye-eval --placements 1 --json /nonexistent-dir/e.json");
+  // refused before the sweep: a path below a file cannot be created, even by root
+  r = RunMend("eye-eval --placements 1 --json /proc/self/exe/e.json");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("cannot write /nonexistent-dir/e.json"));
+  EXPECT_THAT(r.output, HasSubstr("cannot write /proc/self/exe/e.json: /proc/self/exe is not a "
+                                  "directory"));
+  EXPECT_THAT(r.output, Not(HasSubstr("mend eye-eval:")));
 }
 
 TEST(EyeCliTest, EyeEvalWritesTheKeysAndIsDeterministic) {
@@ -54,6 +60,11 @@ TEST(EyeCliTest, EyeEvalWritesTheKeysAndIsDeterministic) {
   ASSERT_EQ(a.exit_code, 0) << a.output;
   auto b = RunMend(args + dir + "/b.json --jobs 5");
   ASSERT_EQ(b.exit_code, 0) << b.output;
+  // the start-up line gives the workers started: 5 capped at twice the hardware threads and at
+  // the 3 placements after the first
+  const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  EXPECT_THAT(b.output, HasSubstr(", " + std::to_string(std::min({5, 2 * hardware, 3})) +
+                                  " worker thread(s)"));
   const std::string json = ReadFile(dir + "/a.json");
   EXPECT_EQ(json, ReadFile(dir + "/b.json"));
   for (const char* key : {"\"locate_mean_mm\"", "\"locate_p95_mm\"", "\"lrth_mean_mm\"",
@@ -73,7 +84,8 @@ TEST(EyeCliTest, SnapshotRejectsBadInput) {
   EXPECT_THAT(r.output, HasSubstr("--out DIR is required"));
   r = RunMend("snapshot --outcomes --out /proc/mend-snapshots");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("cannot create the output directory /proc/mend-snapshots"));
+  EXPECT_THAT(r.output, HasSubstr("--out /proc/mend-snapshots: cannot create it: /proc is not "
+                                  "writable"));
 }
 
 TEST(EyeCliTest, SnapshotWritesOneDistinctOverviewPerCase) {

@@ -56,11 +56,11 @@ std::vector<Expected> Expectations() {
   };
 }
 
-// Every chapter 5 scenario on five seeds (the seed varies the rock's pose, the background
-// servo and potentiometer errors); `mend scenario --help` lists them. Seed 3 is left out: while
-// the stereo LOCATE was being written, moa-slide-out's wet rock, regrasped after the
-// PISV-BUMP-TEST, slipped out again on LIFT there; at HEAD's seeds 1-20 sweep it succeeds.
-constexpr std::array<uint64_t, 5> kSeeds = {1, 2, 4, 5, 6};
+// Every chapter 5 scenario on six seeds (the seed varies the rock's pose, the background
+// servo and potentiometer errors); `mend scenario --help` lists them. Seed 3 was left out for
+// a while (moa-slide-out's wet rock slipped out again on LIFT while the stereo LOCATE was being
+// written); it ends as the thesis says again.
+constexpr std::array<uint64_t, 6> kSeeds = {1, 2, 3, 4, 5, 6};
 
 struct Case {
   Expected expected;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "tests/tools/cli_runner.h"
@@ -151,6 +152,36 @@ TEST(TestsMinCliTest, AnOutcomeFileWithSeveralModelsNeedsModel) {
   auto unknown = RunMend("tests-min '" + two + "' --model C");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_THAT(unknown.output, HasSubstr("no outcome model C (the file has A, B)"));
+}
+
+// A dense random matrix (a fixed seed): the exact search needs far more nodes than the budget.
+std::string DenseMatrix(int outcomes, int tests) {
+  std::mt19937 random(12);
+  std::string text = "test";
+  for (int o = 0; o < outcomes; ++o) text += ",O" + std::to_string(o);
+  for (int t = 0; t < tests; ++t) {
+    text += "\nT" + std::to_string(t);
+    for (int o = 0; o < outcomes; ++o) {
+      const unsigned v = random() % 3;
+      text += v == 0 ? ",0" : v == 1 ? ",1" : ",-1";
+    }
+  }
+  return text + "\n";
+}
+
+TEST(TestsMinCliTest, AnExhaustedNodeBudgetPrintsTheBestSetAndItsLowerBound) {
+  const std::string csv = WriteCsv("dense.csv", DenseMatrix(40, 100));
+  const std::string json_path = TempDir() + "/dense.json";
+  auto result = RunMend("tests-min '" + csv + "' --max-nodes 1000 --json '" + json_path + "'");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(", not proven optimal (the search stopped at --max-nodes "
+                                       "1000; the optimum is at least "));
+  const nlohmann::json json = ReadJson(json_path);
+  EXPECT_EQ(json["optimal"], false);
+  EXPECT_EQ(json["method"], "branch-and-bound");
+  EXPECT_GT(json["min_size"].get<int>(), 0);
+  EXPECT_LE(json["lower_bound"].get<double>(), json["min_cost"].get<double>());
+  EXPECT_GE(json["nodes"].get<int>(), 1000);
 }
 
 }  // namespace

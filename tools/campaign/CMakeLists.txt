@@ -32,6 +32,7 @@ add_library(mend_experiment
   outcome_discovery_tables.cc
   outcome_pictures.cc
   policy_run.cc
+  provenance.cc
   recovery_json.cc
   report.cc
   report_html.cc
@@ -49,4 +50,5 @@ add_library(mend_experiment
 target_include_directories(mend_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mend_experiment PUBLIC mend_campaign_inputs mend_sim mend_recovery mend_core
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
-target_compile_definitions(mend_experiment PRIVATE MEND_SOURCE_DATA_DIR="${MEND_SOURCE_DATA_DIR}")
+target_compile_definitions(mend_experiment PRIVATE MEND_SOURCE_DATA_DIR="${MEND_SOURCE_DATA_DIR}"
+                           MEND_VERSION="${PROJECT_VERSION}")

@@ -12,8 +12,14 @@ namespace mend::campaign {
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 // Checks, before any work, that `path` can be written as a file: not a directory, its parent a
-// directory (or creatable). Throws UsageError naming the path and the reason. Creates nothing.
+// directory (or creatable) that may be written. Throws UsageError naming the path and the
+// reason. Leaves nothing behind.
 void CheckOutputFile(const std::string& path);
+
+// Checks, before any work, that `path` is a directory, or can be created as one, that may be
+// written. Throws UsageError naming `flag` (e.g. "--out"), the path and the reason. Leaves
+// nothing behind.
+void CheckOutputDir(const std::string& flag, const std::string& path);
 
 }  // namespace mend::campaign
 

@@ -99,15 +99,19 @@ void ReadPolicies(ConfigReader& r, const toml::table& t, CampaignConfig* c) {
 
 void ReadCampaign(ConfigReader& r, const toml::table& t, CampaignConfig* c) {
   r.CheckKeys(t, "campaign",
-              {"name", "trials", "seed", "policies", "budget", "retry_limit", "jobs"},
+              {"name", "trials", "seed", "policies", "budget", "retry_limit", "jobs",
+               "trial_sim_limit_s", "trial_wall_limit_s"},
               "[campaign]");
   Set(r.String(t, "campaign", "name"), &c->name);
-  Set(r.Integer(t, "campaign", "trials", 1, 10'000'000), &c->trials);
+  Set(r.Integer(t, "campaign", "trials", 1, kMaxTrials), &c->trials);
   Set(r.Integer(t, "campaign", "seed", 0, std::numeric_limits<int64_t>::max()), &c->seed);
   ReadPolicies(r, t, c);
   Set(r.Integer(t, "campaign", "budget", 0, 100), &c->budget);
   Set(r.Integer(t, "campaign", "retry_limit", 0, 100), &c->retry_limit);
   Set(r.Integer(t, "campaign", "jobs", 0, 1024), &c->jobs);
+  const ValueRange limit{0, 1e7, /*open_lo=*/true, "a time limit", "s"};
+  Set(r.Number(t, "campaign", "trial_sim_limit_s", limit), &c->trial_sim_limit_s);
+  Set(r.Number(t, "campaign", "trial_wall_limit_s", limit), &c->trial_wall_limit_s);
 }
 
 // A string that must not be empty.

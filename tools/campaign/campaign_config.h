@@ -54,6 +54,9 @@ struct Sweep {
   std::vector<double> values;
 };
 
+// The most trials a campaign (or `mend discover`) runs.
+inline constexpr int kMaxTrials = 10'000'000;
+
 struct CampaignConfig {
   std::string path;  // the file it came from
   std::string name;  // [campaign] name; parsing gives the file's stem when it is not set
@@ -65,6 +68,12 @@ struct CampaignConfig {
   int budget = 3;       // recoveries (patches, retries, replans) per trial, every policy
   int retry_limit = 2;  // policy retry: repeats of one failed action
   int jobs = 0;         // 0: the machine's thread count
+  // Per-trial limits: a trial whose simulated time or wall time (s) passes its limit is stopped
+  // and recorded with status "timeout". The simulated limit is part of the trial (a replay
+  // stops where the campaign did); the wall limit guards against a trial that hangs, and
+  // depends on the machine.
+  double trial_sim_limit_s = 600;
+  double trial_wall_limit_s = 1800;
 
   // [task]
   std::string plan = "PICKUP";  // PICKUP or COLLECT

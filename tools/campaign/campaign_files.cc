@@ -14,6 +14,7 @@
 #include "tools/campaign/campaign_config.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/campaign/json_lines.h"
+#include "tools/campaign/provenance.h"
 
 namespace mend::campaign {
 namespace fs = std::filesystem;
@@ -53,6 +54,24 @@ std::string ReadIfPresent(const std::string& path) {
   return fs::exists(path) ? ReadWhole(path) : std::string();
 }
 
+// Refuses `dir` (for `what`: "--resume", "--merge") unless its provenance.json names the build
+// and model files `provenance` does.
+void CheckProvenance(const std::string& dir, const json& provenance, const std::string& what) {
+  const std::string path = dir + "/provenance.json";
+  const json found = ReadProvenance(dir);
+  if (found.is_null()) {
+    throw UsageError(what + ": " + dir +
+                     " has no readable provenance.json: it was made by an older mend, or is no "
+                     "campaign directory");
+  }
+  const std::string difference = found.is_object() ? ProvenanceDifference(found, provenance)
+                                                   : std::string("the file is not a JSON object");
+  if (!difference.empty()) {
+    throw UsageError(what + ": " + path + ": made by another build or model (" + difference +
+                     "); rerun into a new directory");
+  }
+}
+
 // Cuts `path` back to its first `keep` bytes (a torn last line).
 void Truncate(const std::string& path, uintmax_t keep) {
   if (fs::exists(path) && fs::file_size(path) > keep) fs::resize_file(path, keep);
@@ -76,7 +95,8 @@ std::vector<WorkItem> ShardItems(int trials, const std::vector<std::string>& pol
 }
 
 std::vector<json> PrepareCampaignDir(const std::string& dir, const std::string& config_text,
-                                     const std::string& shard, bool resume) {
+                                     const std::string& shard, const json& provenance,
+                                     bool resume) {
   std::error_code ec;
   if (fs::exists(dir) && !fs::is_directory(dir)) {
     throw UsageError("--out " + dir + ": exists and is not a directory");
@@ -94,6 +114,7 @@ std::vector<json> PrepareCampaignDir(const std::string& dir, const std::string& 
     if (ReadIfPresent(dir + "/shard.txt") != shard) {
       throw UsageError("--resume: " + dir + " was run as another shard");
     }
+    CheckProvenance(dir, provenance, "--resume");
     if (!fs::exists(results)) return {};
     const std::string text = ReadWhole(results);  // read once: truncated, then parsed
     Truncate(results, CompleteLength(text));
@@ -116,6 +137,7 @@ std::vector<json> PrepareCampaignDir(const std::string& dir, const std::string& 
   fs::remove_all(dir + "/trees", ec);
   fs::remove_all(dir + "/snapshots", ec);
   WriteFileAtomically(dir + "/config.toml", config_text);
+  WriteFileAtomically(dir + "/provenance.json", provenance.dump(2) + "\n");
   if (shard.empty()) {
     fs::remove(dir + "/shard.txt", ec);
   } else {
@@ -150,7 +172,7 @@ void RecordWriter::Append(const json& record, double wall_time_s) {
 }
 
 std::vector<json> MergeShards(const std::vector<std::string>& shards, const std::string& out,
-                              std::string* config_text) {
+                              const std::string& data_dir, std::string* config_text) {
   if (shards.empty()) throw UsageError("--merge: name at least one shard directory");
   std::vector<json> records, timings;
   for (const std::string& shard : shards) {
@@ -172,6 +194,8 @@ std::vector<json> MergeShards(const std::vector<std::string>& shards, const std:
   std::vector<ConfigError> errors;
   std::optional<CampaignConfig> config = ParseCampaignConfig(*config_text, "config.toml", &errors);
   if (!config) throw UsageError("--merge: " + shards.front() + "/config.toml does not parse");
+  const json provenance = CampaignProvenance(*config, data_dir);
+  for (const std::string& shard : shards) CheckProvenance(shard, provenance, "--merge");
   std::map<std::string, int> order;
   for (size_t i = 0; i < config->policies.size(); ++i) order[config->policies[i]] = int(i);
   const auto key = [&](const json& r) {
@@ -186,7 +210,7 @@ std::vector<json> MergeShards(const std::vector<std::string>& shards, const std:
                        records[i]["policy"].get<std::string>() + " is in two shards");
     }
   }
-  PrepareCampaignDir(out, *config_text, "", false);
+  PrepareCampaignDir(out, *config_text, "", provenance, false);
   std::string results, timing;
   for (const json& r : records) results += r.dump() + "\n";
   for (const json& t : timings) timing += t.dump() + "\n";

@@ -27,13 +27,15 @@ std::vector<WorkItem> ShardItems(int trials, const std::vector<std::string>& pol
                                  int count);
 
 // Prepares `dir` for a run of `config_text` (CanonicalToml) as `shard` ("" unsharded, else
-// "I/N"): creates it and writes config.toml; with `resume`, checks that config.toml and
-// shard.txt match (else UsageError: exit 2) and returns the records already done after
+// "I/N") by the build and model files `provenance` (Provenance()) names: creates it and writes
+// config.toml and provenance.json; with `resume`, checks that config.toml, shard.txt and
+// provenance.json match (else UsageError: exit 2) and returns the records already done after
 // truncating a torn last line. Without `resume`, a directory that already holds results is
 // refused. Runs before any simulation.
 std::vector<nlohmann::json> PrepareCampaignDir(const std::string& dir,
                                                const std::string& config_text,
-                                               const std::string& shard, bool resume);
+                                               const std::string& shard,
+                                               const nlohmann::json& provenance, bool resume);
 
 // Appends records and their wall times in order, each line flushed to disk.
 class RecordWriter {
@@ -50,11 +52,13 @@ class RecordWriter {
   std::FILE* timing_ = nullptr;
 };
 
-// Joins shard directories into `out`: their config.toml must agree; results.jsonl and
+// Joins shard directories into `out`: their config.toml must agree and their provenance.json
+// name this build and the model files under `data_dir`; results.jsonl and
 // timing.jsonl are merged in (trial, policy) order as an unsharded run writes them. Returns the
 // merged records. Throws UsageError naming the directory at fault.
 std::vector<nlohmann::json> MergeShards(const std::vector<std::string>& shards,
-                                        const std::string& out, std::string* config_text);
+                                        const std::string& out, const std::string& data_dir,
+                                        std::string* config_text);
 
 }  // namespace mend::campaign
 

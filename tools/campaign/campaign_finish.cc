@@ -12,6 +12,7 @@
 #include "tools/campaign/failure_tree_files.h"
 #include "tools/campaign/indexed_runner.h"
 #include "tools/campaign/outcome_pictures.h"
+#include "tools/campaign/provenance.h"
 #include "tools/campaign/report.h"
 #include "tools/campaign/true_causes.h"
 
@@ -120,7 +121,9 @@ void RunReplays(const CampaignConfig& config, const FinishOptions& options,
 json FinishCampaign(const CampaignConfig& config, const FinishOptions& options,
                     const core::Knowledge& knowledge, const recovery::OutcomeModels* models) {
   const std::vector<json> records = ReadJsonLines(options.dir + "/results.jsonl", false);
-  const json summary = Summarise(config, records);
+  json summary = Summarise(config, records);
+  const json provenance = ReadProvenance(options.dir);
+  if (provenance.is_object()) summary["provenance"] = provenance;
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
   std::error_code ec;
   fs::remove_all(options.dir + "/trees", ec);

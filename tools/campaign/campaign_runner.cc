@@ -8,6 +8,7 @@
 #include "tools/campaign/campaign_trial.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/campaign/indexed_runner.h"
+#include "tools/campaign/provenance.h"
 
 namespace mend::campaign {
 namespace {
@@ -75,9 +76,9 @@ CampaignRunResult RunCampaign(const CampaignConfig& config, const CampaignRunOpt
                               const recovery::OutcomeModels* models) {
   const std::vector<WorkItem> items =
       ShardItems(config.trials, config.policies, options.shard_index, options.shard_count);
-  const std::vector<json> done =
-      PrepareCampaignDir(options.out_dir, CanonicalToml(config),
-                         ShardName(options.shard_index, options.shard_count), options.resume);
+  const std::vector<json> done = PrepareCampaignDir(
+      options.out_dir, CanonicalToml(config), ShardName(options.shard_index, options.shard_count),
+      CampaignProvenance(config, options.data_dir), options.resume);
   CheckResumed(done, items, options.out_dir);
 
   CampaignProgress progress;
@@ -91,8 +92,10 @@ CampaignRunResult RunCampaign(const CampaignConfig& config, const CampaignRunOpt
   const Clock::time_point started = Clock::now();
   const int first = progress.done;
   const int remaining = progress.total - first;
+  const int workers = ClampJobs(options.jobs, remaining);
+  if (options.started) options.started(workers);
   RunIndexed(
-      remaining, ClampJobs(options.jobs, remaining),
+      remaining, workers,
       [&](int k) {
         const WorkItem& item = items[first + k];
         const Clock::time_point t0 = Clock::now();

@@ -32,6 +32,9 @@ struct CampaignRunOptions {
   bool resume = false;
   const std::atomic<bool>* stop = nullptr;                // set: no new trial starts (SIGINT)
   std::function<void(const CampaignProgress&)> progress;  // after each record, serialised
+  // Once the directory is prepared (or checked for --resume), before the first trial: the
+  // worker threads that will run (at most one per remaining item).
+  std::function<void(int workers)> started;
 };
 
 struct CampaignRunResult {

@@ -24,7 +24,8 @@ struct CampaignTrial {
 // Runs trial `trial` of `config` under `policy` with scenes under `data_dir`. `models` are
 // the outcome models (for moa and mend). `observers` and `step_hook` watch it (--trace,
 // --video, snapshots) without changing it. A simulation fault or an exception of the trial is
-// a sim_error record, never an exception.
+// a sim_error record, never an exception; a trial past config.trial_sim_limit_s of simulated
+// time or config.trial_wall_limit_s of wall time is stopped and recorded as "timeout".
 CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const std::string& policy,
                                const std::string& data_dir, const core::Knowledge& knowledge,
                                const recovery::OutcomeModels* models,

@@ -140,6 +140,7 @@ nlohmann::json DiscoveryJson(const DiscoveryReportInfo& info, const DiscoveryCam
   j["trials"] = info.trials;
   j["seed"] = info.seed;
   j["distributions"] = info.distributions;
+  if (!info.provenance.is_null()) j["provenance"] = info.provenance;
   j["derived_rule"] = DerivedRuleText();
   j["frequencies"] = t.frequencies;
   j["no_failure_truth"] = t.no_failure_truth;

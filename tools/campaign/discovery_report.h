@@ -22,6 +22,7 @@ struct DiscoveryReportInfo {
   std::string distributions;  // DiscoveryDistributions of the config
   // UncataloguedKind -> the snapshot's path relative to the output directory
   std::map<std::string, std::string> snapshots;
+  nlohmann::json provenance;  // CampaignProvenance: the build and model files
 };
 
 // "snapshots/rock-knocked-over.png": where the snapshot of an uncatalogued kind goes.

@@ -1,20 +1,32 @@
 #include "tools/campaign/indexed_runner.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "core/number_text.h"
+
 namespace mend::campaign {
 
-int MaxJobs() {
+int HardwareThreads() {
+  if (const char* text = std::getenv("MEND_HARDWARE_THREADS")) {
+    const core::Converted<std::int64_t> value = core::ToInteger(text, 1, 4096);
+    if (value.ok()) return static_cast<int>(*value.value);
+  }
   const unsigned hardware = std::thread::hardware_concurrency();
-  return 2 * static_cast<int>(hardware == 0 ? 1 : hardware);
+  return hardware == 0 ? 1 : static_cast<int>(hardware);
+}
+
+int MaxJobs() {
+  return 2 * HardwareThreads();
 }
 
 int ClampJobs(int requested, int items) {
-  int jobs = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
+  int jobs = requested > 0 ? requested : HardwareThreads();
   jobs = std::min({std::max(jobs, 1), MaxJobs(), std::max(items, 1)});
   return jobs;
 }

@@ -10,6 +10,11 @@
 
 namespace mend::campaign {
 
+// The machine's hardware threads (at least 1), or $MEND_HARDWARE_THREADS when it is set to a
+// number in 1..4096: a test can stand for a bigger machine (the determinism test runs 8
+// workers on 2 cores this way).
+int HardwareThreads();
+
 // The most worker threads worth starting: twice the hardware threads.
 int MaxJobs();
 

@@ -1,8 +1,10 @@
 #include "tools/campaign/report_sections.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
+#include <regex>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -44,6 +46,27 @@ std::string PolicyBars(const json& summary, BarChart chart, const std::string& k
 }
 
 // "trial 4, policy mend, MOVE-HAND-TO-GRASP: the rock slipped" for the first failure of `kind`
+// Whether `svg` may be put in the page as it is: no script, event handler, javascript: link or
+// embedded document (graphviz writes none). Anything else is shown as an image, where a
+// browser runs no script.
+bool InlineSafe(std::string svg) {
+  std::transform(svg.begin(), svg.end(), svg.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* token : {"<script", "javascript:", "<foreignobject", "<iframe", "<object",
+                            "<embed", "<use", "<a ", "<animate", "<set"}) {
+    if (svg.find(token) != std::string::npos) return false;
+  }
+  static const std::regex handler("[\\s\"'/]on[a-z]+\\s*=");
+  return !std::regex_search(svg, handler);
+}
+
+std::string TreeFigure(const std::string& svg) {
+  if (InlineSafe(svg)) return "<div class=\"tree\">" + svg + "</div>\n";
+  return "<div class=\"tree\"><img alt=\"failure tree (its SVG holds scripts or links, so it "
+         "is shown as an image)\" src=\"data:image/svg+xml;base64," +
+         EncodeBase64(svg) + "\"></div>\n";
+}
+
 std::string TreeCaption(const std::vector<json>& records, const std::string& kind) {
   for (const json& r : records) {
     for (const json& f : Get(r, "failures")) {
@@ -323,7 +346,7 @@ std::string TreesSection(const ReportInputs& in) {
     const std::size_t start =
         svg == in.failure_trees.end() ? std::string::npos : svg->second.find("<svg");
     if (start != std::string::npos) {
-      figure = "<div class=\"tree\">" + svg->second.substr(start) + "</div>\n";
+      figure = TreeFigure(svg->second.substr(start));
     } else if (in.failure_tree_dots.count(kind)) {
       figure = "<pre>" + Esc(in.failure_tree_dots.at(kind)) + "</pre>\n";
     } else {

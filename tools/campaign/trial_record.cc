@@ -95,6 +95,7 @@ json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_cal
   const bool believed = run.result.run.status == core::RunStatus::kAchieved;
   const bool success = run.result.score.scored && run.result.score.success;
   record["status"] = run.result.fault.empty() ? std::string(recovery::TrialStatusName(run.status))
+                     : run.result.stopped     ? std::string("timeout")
                                               : std::string("sim_error");
   record["success"] = success;
   record["believed_success"] = believed;

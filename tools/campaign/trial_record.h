@@ -27,7 +27,8 @@ class VisionCounter : public core::ExecutiveObserver {
 // (ground truth), believed_success (MEND's view), false_success, actions, info_actions,
 // vision_calls, sim_time_s and failures (node, label, action, trigger, explanation,
 // true_causes, diagnosis_correct, identified_outcome, true_outcome); `error` is set when the
-// trial threw (status sim_error).
+// physics failed (status sim_error, with MuJoCo's warning) or a limit stopped the trial
+// (status timeout).
 nlohmann::json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_calls);
 
 // The record of a trial that could not run: status sim_error with `what`.

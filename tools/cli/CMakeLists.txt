@@ -11,6 +11,7 @@ add_library(mend_cli
   cmd_selftest.cc
   cmd_snapshot.cc
   cmd_tests_min.cc
+  option_checks.cc
   policy_run_text.cc
   recovery_text.cc
   trace_text.cc

@@ -6,8 +6,13 @@
 
 #include "core/diagnostic.h"
 #include "recovery/policy.h"
+#include "sim/physics/robot_index.h"
+#include "sim/physics/scene_stations.h"
+#include "sim/physics/world.h"
+#include "sim/truth/task_score.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/campaign/policy_run.h"
+#include "tools/campaign/world_sampler.h"
 
 namespace mend::tools {
 
@@ -32,6 +37,24 @@ std::vector<std::string> SplitPolicies(const std::string& list) {
   }
   if (out.empty()) throw UsageError("--policy: name at least one policy");
   return out;
+}
+
+// Loads the scene of `config`'s task as its trials will (TrialConfigFor), so that a missing or
+// bad scene, a rock that is not in it and a station it lacks are bad input before any trial
+// runs (not one failed record per trial).
+void CheckTaskScene(const std::filesystem::path& data_dir, const campaign::CampaignConfig& config) {
+  const std::string scene = campaign::DefaultScene(config);
+  const sim::World world(scene.front() == '/' ? scene : (data_dir / scene).string());
+  sim::RequireRock(world.model(), sim::BodyName(config.rock), world.path());
+  if (config.plan != "COLLECT") return;
+  std::string names;
+  for (const core::StationDescriptor& station : sim::SceneStations(world.model())) {
+    if (station.name == config.station) return;
+    names += (names.empty() ? "" : ", ") + station.name;
+  }
+  throw campaign::DiagnosticsError(config.path + ": error: task.station: no station " +
+                                   core::QuoteInput(config.station) + " in " + world.path() +
+                                   " (it has " + (names.empty() ? "none" : names) + ")\n");
 }
 
 }  // namespace
@@ -62,6 +85,7 @@ campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
   }
   if (flags.seed) config->seed = *flags.seed;
   if (!flags.policies.empty()) config->policies = SplitPolicies(flags.policies);
+  CheckTaskScene(data_dir, *config);
   return *config;
 }
 

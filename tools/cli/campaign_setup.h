@@ -22,8 +22,9 @@ struct CampaignFlags {
   std::string policies;  // "none,mend"; empty: the file's
 };
 
-// The config `flags` name with the flags applied. Throws UsageError with every diagnostic
-// (FILE:LINE: error: KEY: message) for a bad file or flag.
+// The config `flags` name with the flags applied, its task's scene loaded once to check it.
+// Throws UsageError with every diagnostic (FILE:LINE: error: KEY: message) for a bad file or
+// flag, and ModelError for a bad scene.
 campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
                                       const CampaignFlags& flags);
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/number_text.h"
+#include "tools/campaign/atomic_file.h"
 #include "tools/campaign/campaign_files.h"
 #include "tools/campaign/campaign_finish.h"
 #include "tools/campaign/campaign_runner.h"
@@ -16,6 +17,7 @@
 #include "tools/campaign/report.h"
 #include "tools/cli/campaign_progress.h"
 #include "tools/cli/campaign_setup.h"
+#include "tools/cli/option_checks.h"
 
 namespace mend::tools {
 namespace {
@@ -60,7 +62,7 @@ void PrintEnd(const nlohmann::json& summary, const std::string& dir) {
 
 int Merge(const std::filesystem::path& data_dir, const CampaignOptions& options) {
   std::string text;
-  campaign::MergeShards(options.merge, options.out, &text);
+  campaign::MergeShards(options.merge, options.out, data_dir.string(), &text);
   std::vector<campaign::ConfigError> errors;
   auto config = campaign::ParseCampaignConfig(text, options.out + "/config.toml", &errors);
   if (!config) throw UsageError(options.out + "/config.toml: does not parse");
@@ -74,6 +76,7 @@ int Merge(const std::filesystem::path& data_dir, const CampaignOptions& options)
 
 int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& options) {
   const auto data_dir = campaign::FindDataDir(global.data_dir);
+  campaign::CheckOutputDir("--out", options.out);
   if (!options.merge.empty()) return Merge(data_dir, options);
   campaign::CampaignConfig config = LoadCampaign(data_dir, options.flags);
   const auto [shard_index, shard_count] =
@@ -91,11 +94,14 @@ int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& optio
   run.stop = &g_interrupted;
   ProgressPrinter printer;
   run.progress = [&](const campaign::CampaignProgress& p) { printer.Update(p); };
-  std::cerr << "campaign: " << config.path << ", " << config.trials << " trials, seed "
-            << config.seed << ", policies";
-  for (const std::string& p : config.policies) std::cerr << " " << p;
-  if (shard_count > 1) std::cerr << ", shard " << options.shard;
-  std::cerr << ", " << run.jobs << " worker thread(s)\n";
+  // the banner once the directory is accepted, so that a refused one gets its error line only
+  run.started = [&](int workers) {
+    std::cerr << "campaign: " << config.path << ", " << config.trials << " trials, seed "
+              << config.seed << ", policies";
+    for (const std::string& p : config.policies) std::cerr << " " << p;
+    if (run.shard_count > 1) std::cerr << ", shard " << options.shard;
+    std::cerr << ", " << workers << " worker thread(s)\n";
+  };
   std::signal(SIGINT, OnInterrupt);
   const campaign::CampaignRunResult result =
       campaign::RunCampaign(config, run, shipped.knowledge, &shipped.models);
@@ -138,16 +144,15 @@ void AddCampaignCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   command->add_option("--config", options->flags.config,
                       "Campaign config (TOML; default bench/campaigns/standard.toml; format: "
                       "bench/campaigns/README.md)");
-  command->add_option("--trials", options->flags.trials, "Trials (overrides the config)");
-  command->add_option("--seed", options->flags.seed, "Campaign seed (overrides the config)");
+  command->add_option("--trials", options->flags.trials, "Trials (overrides the config)")
+      ->check(IntegerIn(1, campaign::kMaxTrials));
+  command->add_option("--seed", options->flags.seed, "Campaign seed (overrides the config)")
+      ->check(IntegerIn(0, kMaxSeed));
   command->add_option("--policy", options->flags.policies,
                       "Policies, comma-separated: none,retry,replan,fra,moa,mend (overrides the "
                       "config)");
-  command
-      ->add_option("--jobs", options->jobs,
-                   "Worker threads (default: the config's, else the hardware threads; at "
-                   "most twice those)")
-      ->check(CLI::Range(0, 100000));
+  AddJobsOption(command, &options->jobs, "each with its own world and GL context",
+                "the config's jobs, or the hardware threads when it says 0");
   command->add_option("--shard", options->shard, "Run only trials k with k % N == I (I/N)");
   command->add_flag("--resume", options->resume,
                     "Continue the campaign in --out (refused for another config)");

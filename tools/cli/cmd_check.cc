@@ -91,7 +91,9 @@ int RunCheck(const GlobalOptions& global, const CheckOptions& options) {
   std::cerr << core::FormatDiagnostics(diagnostics);
   if (core::HasErrors(diagnostics)) {
     const std::size_t errors = core::CountErrors(diagnostics);
-    std::cerr << "mend check: " << errors << (errors == 1 ? " error" : " errors") << " in "
+    // the count is the command's result, on stdout like "N files valid": stderr holds only
+    // the diagnostics
+    std::cout << "mend check: " << errors << (errors == 1 ? " error" : " errors") << " in "
               << checked << (checked == 1 ? " file\n" : " files\n");
     return kExitBadInput;
   }

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "core/knowledge_loader.h"
 #include "core/suggest.h"
@@ -20,8 +19,10 @@
 #include "tools/campaign/outcome_discovery.h"
 #include "tools/campaign/outcome_discovery_tables.h"
 #include "tools/campaign/policy_run.h"
+#include "tools/campaign/provenance.h"
 #include "tools/cli/campaign_setup.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 
 namespace mend::tools {
 namespace {
@@ -38,14 +39,10 @@ struct DiscoverOptions {
   int trials = 0;
   uint64_t seed = 1;
   std::string config;  // empty: bench/campaigns/discover-mhtg.toml
-  int jobs = -1;       // -1: not given, the hardware threads
+  int jobs = 0;        // 0: not given, the hardware threads
   std::string out;
   std::string policy = "moa";  // "mend": also run the whole FRA, DECIDER, MOA chain
 };
-
-int HardwareThreads() {
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
 
 std::string ActionOrThrow(const std::string& name) {
   std::string lower = name;
@@ -62,15 +59,12 @@ std::string ActionOrThrow(const std::string& name) {
                              core::DidYouMean(lower, names) + " (discovery knows: " + all + ")");
 }
 
-// The output directory, created if missing; bad input before anything runs.
+// The output directory (checked with CheckOutputDir before anything else), created if
+// missing.
 std::filesystem::path OutputDirOrThrow(const std::string& out) {
   namespace fs = std::filesystem;
-  if (out.empty()) throw campaign::UsageError("--out DIR is required");
   const fs::path dir(out);
   std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
-    throw campaign::UsageError("--out " + out + ": exists and is not a directory");
-  }
   fs::create_directories(dir, error);
   if (error || !fs::is_directory(dir)) {
     throw campaign::UsageError("--out " + out + ": cannot create the directory" +
@@ -129,14 +123,7 @@ void PrintTotals(const campaign::DiscoveryTables& t, const std::filesystem::path
 
 int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   const std::string action = ActionOrThrow(options.action);
-  if (options.trials < 1) {
-    throw campaign::UsageError("--trials " + std::to_string(options.trials) +
-                               ": must be at least 1");
-  }
-  if (options.jobs != -1 && options.jobs < 1) {
-    throw campaign::UsageError("--jobs " + std::to_string(options.jobs) + ": must be at least 1");
-  }
-  const std::filesystem::path dir = OutputDirOrThrow(options.out);
+  campaign::CheckOutputDir("--out", options.out);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   const core::Knowledge* knowledge = &shipped.knowledge;
@@ -153,7 +140,8 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   flags.seed = options.seed;
   campaign::DiscoveryOptions run;
   run.config = LoadCampaign(data_dir, flags);
-  run.jobs = campaign::ClampJobs(options.jobs == -1 ? 0 : options.jobs, options.trials);
+  const std::filesystem::path dir = OutputDirOrThrow(options.out);
+  run.jobs = campaign::ClampJobs(options.jobs, options.trials);
   run.data_dir = data_dir.string();
   if (options.policy == "mend") run.chain = models;
   const auto started = std::chrono::steady_clock::now();
@@ -176,10 +164,13 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
                                      options.seed,
                                      CommandLine(options),
                                      campaign::DiscoveryDistributions(run.config),
-                                     {}};
+                                     {},
+                                     campaign::CampaignProvenance(run.config, data_dir.string())};
+  // a rerun replaces the last run's snapshots: discover owns DIR/snapshots/
+  std::error_code error;
+  std::filesystem::remove_all(dir / "snapshots", error);
   for (const auto& [kind, snapshot] : campaign.snapshots) {
     info.snapshots[kind] = campaign::SnapshotPath(kind);
-    std::error_code error;
     std::filesystem::create_directories(dir / "snapshots", error);
     if (error)
       throw campaign::UsageError("cannot create " + (dir / "snapshots").string() + ": " +
@@ -207,20 +198,20 @@ void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
       "DIR/discovery.json (frequencies, the empirical and derived test matrices, contradictions "
       "of the shipped model, uncatalogued states, the confusion matrix, moa_accuracy, the "
       "minimum test set of the derived matrix, one record per trial), DIR/summary.md and one "
-      "overview snapshot per kind of uncatalogued state in DIR/snapshots/. Trial i depends only "
+      "overview snapshot per kind of uncatalogued state in DIR/snapshots/ (a rerun into the same "
+      "DIR replaces these files and empties DIR/snapshots/ first). Trial i depends only "
       "on (seed, i): the JSON is the same for any --jobs. Progress on stderr. Exits 0 when the "
       "campaign ran, 2 on bad input.");
   command->add_option("--action", options->action, "The action: move-hand-to-grasp")->required();
-  command->add_option("--trials", options->trials, "Number of trials (at least 1)")->required();
-  command->add_option("--seed", options->seed, "Seed of the campaign")->capture_default_str();
+  command->add_option("--trials", options->trials, "Number of trials")
+      ->check(IntegerIn(1, campaign::kMaxTrials))
+      ->required();
+  AddSeedOption(command, &options->seed, "Seed of the campaign");
   command->add_option("--config", options->config,
                       "The worlds' distributions (a campaign config; default "
                       "bench/campaigns/discover-mhtg.toml; its trials and seed are replaced by "
                       "--trials and --seed)");
-  command->add_option("--jobs", options->jobs,
-                      "Worker threads, each with its own world and GL context (default: the "
-                      "hardware threads, " +
-                          std::to_string(HardwareThreads()) + " here)");
+  AddJobsOption(command, &options->jobs, "each with its own world and GL context");
   command->add_option("--out", options->out, "Output directory (created if missing)")->required();
   command
       ->add_option("--policy", options->policy,

@@ -5,11 +5,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "render/image_io.h"
+#include "sim/physics/robot_index.h"
 #include "sim/truth/eye_evaluation.h"
+#include "tools/campaign/atomic_file.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/campaign/eye_campaign.h"
+#include "tools/campaign/indexed_runner.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 
 namespace mend::tools {
 namespace {
@@ -113,11 +116,15 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
   auto data_dir = campaign::FindDataDir(global.data_dir);
   auto scene = campaign::ResolveDataFile(data_dir, options.scene);
   sim::World check(scene.string());  // a bad scene is bad input before anything is printed
+  sim::RequireRock(check.model(), sim::EyeEvalConfig{}.rock, check.path());
+  if (!options.json.empty()) campaign::CheckOutputFile(options.json);
+  // placement 0 runs first on this thread, the others on the workers (eye_campaign.cc)
+  const int workers = campaign::ClampJobs(options.jobs, options.placements - 1);
   std::printf(
       "mend eye-eval: %d placements, seed %llu, %s images, %dx anti-aliasing, noise sigma %.1f "
-      "levels\n",
+      "levels, %d worker thread(s)\n",
       options.placements, static_cast<unsigned long long>(options.seed), options.resolution.c_str(),
-      options.antialiasing, options.image_noise);
+      options.antialiasing, options.image_noise, workers);
   const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, 0.0);
   const bool miscalibrated = options.calibration_error > 0;
   const sim::EyeEvalSummary biased =
@@ -146,7 +153,7 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     json["zero_calibration_error"] = SweepJson(ideal);
     json["target_locate_met"] = locate_met;
     json["target_lrth_met"] = lrth_met;
-    render::WriteFileAtomic(options.json, json.dump(2) + "\n");
+    campaign::WriteFileAtomically(options.json, json.dump(2) + "\n");
     std::cout << "wrote " << options.json << "\n";
   }
   return locate_met && lrth_met ? kExitOk : kExitNotAchieved;
@@ -169,10 +176,9 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       "targets are met (no calibration error: LOCATE p95 <= 10 mm; with it: "
       "LOCATE-RELATIVE-TO-HAND p95 <= a third of LOCATE's), 3 when not.");
   command->add_option("--placements", options->placements, "Number of rock placements")
-      ->check(CLI::Range(1, 100000))
+      ->check(IntegerIn(1, 100000))
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the placements and calibration errors")
-      ->capture_default_str();
+  AddSeedOption(command, &options->seed, "Seed of the placements and calibration errors");
   command
       ->add_option("--calibration-error", options->calibration_error,
                    "SIGMA_M: the stereo head's true pose differs from its calibration, drawn "
@@ -180,20 +186,17 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
                    "axis) and a rotation of 1 degree per 0.01 m of SIGMA_M (standard deviation "
                    "per axis, about the head's centre). 0.01 = 1 cm / 1 degree; 0: only the "
                    "calibrated sweep")
-      ->check(CLI::Range(0.0, 0.1))
+      ->check(NumberIn(0.0, 0.1))
       ->capture_default_str();
   command
       ->add_option("--approach-height", options->approach_height,
                    "Height of the hand's grasp point above the located rock's top for "
                    "LOCATE-RELATIVE-TO-HAND (m)")
-      ->check(CLI::Range(0.05, 0.4))
+      ->check(NumberIn(0.05, 0.4))
       ->capture_default_str();
   command->add_option("--json", options->json, "Also write the results to this JSON file");
-  command
-      ->add_option("--jobs", options->jobs,
-                   "Worker threads, each with its own World (default: the hardware threads; "
-                   "the numbers do not depend on it)")
-      ->check(CLI::Range(0, 100000));
+  AddJobsOption(command, &options->jobs,
+                "each with its own World; the numbers do not depend on it");
   command->add_option("--scene", options->scene, "Scene file holding rock1")->capture_default_str();
   command
       ->add_option("--resolution", options->resolution,
@@ -204,7 +207,7 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       ->add_option("--image-noise", options->image_noise,
                    "Pixel-intensity noise, standard deviation in grey levels of 255 per channel "
                    "(0: none)")
-      ->check(CLI::Range(0.0, 50.0))
+      ->check(NumberIn(0.0, 50.0))
       ->capture_default_str();
   command
       ->add_option("--antialiasing", options->antialiasing,

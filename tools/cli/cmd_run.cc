@@ -12,6 +12,7 @@
 #include "tools/campaign/data_dir.h"
 #include "tools/cli/campaign_setup.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 #include "tools/cli/policy_run_text.h"
 #include "tools/cli/trial_video.h"
 
@@ -142,8 +143,8 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
   if (models) policy_options.outcome_models = &*models;
-  const campaign::PolicyRun run =
-      campaign::RunWithPolicy(config, *knowledge, policy, policy_options, watch.observers, watch.hook);
+  const campaign::PolicyRun run = campaign::RunWithPolicy(
+      config, *knowledge, policy, policy_options, watch.observers, watch.hook);
   const sim::TrialResult& result = run.result;
   if (watch.video) watch.video->Finish();
   if (result.run.status == core::RunStatus::kBadInput) {
@@ -186,7 +187,8 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
                       "Campaign config: run its trial --trial K under --policy and print the "
                       "record the campaign writes for it (a replay; --seed overrides the "
                       "campaign seed)");
-  command->add_option("--trial", options->trial, "With --config: the trial to run (0-based)");
+  command->add_option("--trial", options->trial, "With --config: the trial to run (0-based)")
+      ->check(IntegerIn(0, std::numeric_limits<int>::max()));
   command->add_option("--args", options->args, "Constant arguments, e.g. ROCK1 STATION1");
   command->add_option("--plan-file", options->plan_files, "Extra .plan files (repeatable)")
       ->check(CLI::ExistingFile);
@@ -195,12 +197,9 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
   command->add_option("--scene", options->scene,
                       "MJCF scene (default: mjcf/collect.xml for plans with a station, else "
                       "mjcf/pickup.xml)");
-  CLI::Option* seed =
-      command
-          ->add_option(
-              "--seed", options->seed,
-              "Seed of the trial's background errors (small servo errors, potentiometer offsets)")
-          ->capture_default_str();
+  CLI::Option* seed = AddSeedOption(
+      command, &options->seed,
+      "Seed of the trial's background errors (small servo errors, potentiometer offsets)");
   command->add_flag("--trace", options->trace,
                     "Print the flow of control and data between MEND and the operative modules");
   command->add_option("--json", options->json, "Write the final trace and status as JSON");
@@ -211,7 +210,7 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
                    "Recovery policy: none, retry, replan, fra, moa or mend")
       ->capture_default_str();
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
-      ->check(CLI::Range(0, 100))
+      ->check(IntegerIn(0, 100))
       ->capture_default_str();
   command->callback([=] {
     options->seed_given = seed->count() > 0;

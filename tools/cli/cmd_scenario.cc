@@ -10,6 +10,7 @@
 #include "tools/campaign/data_dir.h"
 #include "tools/cli/campaign_setup.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 #include "tools/cli/policy_run_text.h"
 
 namespace mend::tools {
@@ -38,6 +39,8 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   const sim::Scenario& scenario = FindOrThrow(options.name);
   const std::string policy_name = options.policy.empty() ? scenario.policy : options.policy;
   const recovery::Policy policy = PolicyFromFlag(policy_name);
+  if (!options.json.empty()) campaign::CheckOutputFile(options.json);
+  if (!options.dot.empty()) campaign::CheckOutputFile(options.dot);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   const core::Knowledge* knowledge = &shipped.knowledge;
@@ -51,8 +54,7 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
   policy_options.outcome_models = &*models;
-  campaign::PolicyRun run =
-      campaign::RunWithPolicy(config, *knowledge, policy, policy_options, {});
+  campaign::PolicyRun run = campaign::RunWithPolicy(config, *knowledge, policy, policy_options, {});
   std::cout << FormatPolicyRun(run);
   if (!options.json.empty()) {
     nlohmann::json record = campaign::PolicyRunToJson(config, run);
@@ -89,12 +91,10 @@ void AddScenarioCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   command->add_option("--policy", options->policy,
                       "Recovery policy: none, retry, replan, fra, moa or mend (default: fra "
                       "for the failure-reason scenarios, mend for the moa-* ones)");
-  command
-      ->add_option("--seed", options->seed,
-                   "Seed of the rest of the world (the injected error dominates)")
-      ->capture_default_str();
+  AddSeedOption(command, &options->seed,
+                "Seed of the rest of the world (the injected error dominates)");
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
-      ->check(CLI::Range(0, 100))
+      ->check(IntegerIn(0, 100))
       ->capture_default_str();
   command->add_option("--json", options->json, "Write the record as JSON");
   command->add_option("--dot", options->dot,

@@ -5,8 +5,10 @@
 #include <memory>
 
 #include "sim/episodes/selftest.h"
+#include "sim/physics/robot_index.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 
 namespace mend::tools {
 namespace {
@@ -20,9 +22,10 @@ struct SelftestOptions {
 int RunSelftest(const GlobalOptions& global, const SelftestOptions& options) {
   auto data_dir = campaign::FindDataDir(global.data_dir);
   auto scene = campaign::ResolveDataFile(data_dir, options.scene);
+  sim::World world(scene.string());  // a bad scene is refused before anything is printed
+  sim::RequireRock(world.model(), options.rock, world.path());
   std::cout << "mend selftest: scripted pick (no MEND, no injected error) in " << scene.string()
             << "\n";
-  sim::World world(scene.string());
   sim::SelftestResult result = sim::RunScriptedPick(&world, options.rock, options.lift, std::cout);
   std::printf("rock lift height: %.3f m (hand raised %.3f m)\n", result.lift_height, options.lift);
   std::printf("touch sensors: left %.2f N, right %.2f N\n", result.left_touch, result.right_touch);
@@ -49,7 +52,7 @@ void AddSelftestCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   command->add_option("--rock", options->rock, "Body name of the rock to pick up")
       ->capture_default_str();
   command->add_option("--lift", options->lift, "How far to raise the hand, in metres")
-      ->check(CLI::Range(0.05, 0.5))
+      ->check(NumberIn(0.05, 0.5))
       ->capture_default_str();
   command->callback([=] { *exit_code = RunSelftest(*global, *options); });
 }

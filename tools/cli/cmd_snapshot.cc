@@ -10,6 +10,8 @@
 #include "render/image_io.h"
 #include "render/stereo_capture.h"
 #include "sim/episodes/outcome_setup.h"
+#include "sim/physics/robot_index.h"
+#include "tools/campaign/atomic_file.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/campaign/outcome_pictures.h"
 #include "tools/cli/global_options.h"
@@ -52,9 +54,12 @@ int RunSnapshot(const GlobalOptions& global, const SnapshotOptions& options) {
   if (!options.outcomes) throw campaign::UsageError("snapshot: nothing to do; give --outcomes");
   if (options.out.empty()) throw campaign::UsageError("snapshot: --out DIR is required");
   const std::filesystem::path dir(options.out);
-  CreateOutputDir(dir);
+  campaign::CheckOutputDir("--out", options.out);
   auto scene = campaign::ResolveDataFile(campaign::FindDataDir(global.data_dir), options.scene);
+  // a bad scene is refused before DIR is created
   sim::World world(scene.string());
+  sim::RequireRock(world.model(), "rock1", world.path());
+  CreateOutputDir(dir);
   render::EnsureThreadGlContext();
   render::CameraRenderer renderer(world.model(), {.shadows = true, .multisamples = -1});
   const render::StereoRig rig{world.index().eye_left, world.index().eye_right, 320, 240};

@@ -1,5 +1,6 @@
 #include "tools/cli/cmd_tests_min.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,9 +19,17 @@
 #include "tools/campaign/atomic_file.h"
 #include "tools/campaign/data_dir.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 
 namespace mend::tools {
 namespace {
+
+// The exact search's default budget: about two seconds on a dense 64 x 200 matrix (the shipped
+// matrices need a few hundred nodes).
+constexpr int64_t kDefaultMaxNodes = 200'000;
+
+// Progress lines on stderr, at most every this many seconds.
+constexpr double kProgressSeconds = 2.0;
 
 struct TestsMinOptions {
   std::string file;
@@ -29,6 +38,7 @@ struct TestsMinOptions {
   bool greedy = false;
   std::string json;
   std::string model;  // for an outcome-model file
+  int64_t max_nodes = kDefaultMaxNodes;
 };
 
 struct TestsMinResult {
@@ -132,6 +142,10 @@ void PrintText(const recovery::TestMatrix& m, const TestsMinOptions& options,
   if (options.costs) std::cout << ", total cost " << Number(s.cost);
   std::cout << (s.optimal ? ", proven optimal" : ", not proven optimal");
   if (options.greedy) std::cout << " (greedy: within 1 + 2 ln n of the optimum)";
+  if (!options.greedy && !s.optimal) {
+    std::cout << " (the search stopped at --max-nodes " << options.max_nodes
+              << "; the optimum is at least " << Number(s.lower_bound) << ")";
+  }
   std::cout << "\n";
   for (int t : s.tests) std::cout << "  " << m.tests[t] << "\n";
   if (!result.policy) {
@@ -177,6 +191,8 @@ nlohmann::json ResultJson(const recovery::TestMatrix& m, const TestsMinOptions& 
   json["min_size"] = result.selection.tests.size();
   json["min_cost"] = result.selection.cost;
   json["optimal"] = result.selection.optimal;
+  json["lower_bound"] = result.selection.lower_bound;
+  json["nodes"] = result.selection.nodes;
   json["method"] = options.greedy ? "greedy" : "branch-and-bound";
   json["policy"] = nullptr;
   if (result.policy) {
@@ -186,7 +202,23 @@ nlohmann::json ResultJson(const recovery::TestMatrix& m, const TestsMinOptions& 
   return json;
 }
 
+// MinimumTestSet within --max-nodes, with a progress line on stderr every kProgressSeconds.
+recovery::TestSelection ExactSearch(const recovery::TestMatrix& matrix,
+                                    const TestsMinOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last = Clock::now();
+  const auto progress = [&](int64_t nodes, double best) {
+    if (std::chrono::duration<double>(Clock::now() - last).count() < kProgressSeconds) return;
+    last = Clock::now();
+    std::fprintf(stderr, "tests-min: %lld of --max-nodes %lld searched, best so far %s\n",
+                 static_cast<long long>(nodes), static_cast<long long>(options.max_nodes),
+                 Number(best).c_str());
+  };
+  return recovery::MinimumTestSet(matrix, options.max_nodes, progress);
+}
+
 int RunTestsMin(const TestsMinOptions& options) {
+  if (!options.json.empty()) campaign::CheckOutputFile(options.json);
   std::vector<core::Diagnostic> errors;
   std::optional<recovery::TestMatrix> loaded = LoadMatrix(options, &errors);
   if (!loaded) {
@@ -197,7 +229,7 @@ int RunTestsMin(const TestsMinOptions& options) {
   TestsMinResult result;
   result.unseparated = recovery::UnseparatedPairs(matrix);
   result.selection =
-      options.greedy ? recovery::GreedyTestSet(matrix) : recovery::MinimumTestSet(matrix);
+      options.greedy ? recovery::GreedyTestSet(matrix) : ExactSearch(matrix, options);
   if (matrix.NumOutcomes() <= recovery::kMaxPolicyOutcomes) {
     result.policy = recovery::OptimalTestPolicy(matrix);
   }
@@ -233,6 +265,13 @@ void AddTestsMinCommand(CLI::App* app, const GlobalOptions* /*global*/, int* exi
   command->add_flag("--greedy", options->greedy,
                     "Greedy set cover instead of the exact search, for large inputs: within "
                     "1 + 2 ln n of the optimum (n outcomes)");
+  command
+      ->add_option("--max-nodes", options->max_nodes,
+                   "Budget of the exact search, in branch-and-bound nodes: when it runs out the "
+                   "best set found is printed as not proven optimal, with a lower bound on the "
+                   "optimum (JSON: \"optimal\": false, lower_bound), and the exit code is 0")
+      ->check(IntegerIn(1, std::numeric_limits<int64_t>::max()))
+      ->capture_default_str();
   command->add_option("--json", options->json, "Also write the result as JSON to this file");
   command->callback([=] { *exit_code = RunTestsMin(*options); });
 }

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "core/diagnostic.h"
+#include "core/suggest.h"
 #include "render/image_io.h"
 #include "sim/physics/model_loader.h"
 #include "sim/physics/mujoco_errors.h"
@@ -27,6 +29,26 @@ std::string VersionText() {
          std::to_string(mujoco / 10 % 10) + "." + std::to_string(mujoco % 10) + ")";
 }
 
+// Every command-line error on one line: "mend: error: WHAT (see mend COMMAND --help)"; a word
+// where a command belongs is named as the unknown command it is.
+std::string FailureMessage(const CLI::App* app, const CLI::Error& error) {
+  const std::vector<CLI::App*> used = app->get_subcommands();
+  std::string what = error.what();
+  const std::vector<std::string> extra = app->remaining();
+  if (used.empty() && !extra.empty() && extra.front().rfind('-', 0) != 0) {
+    const std::string& word = extra.front();
+    std::vector<std::string> commands;
+    for (const CLI::App* command : app->get_subcommands([](const CLI::App*) { return true; })) {
+      commands.push_back(command->get_name());
+    }
+    what =
+        "unknown command " + mend::core::QuoteInput(word) + mend::core::DidYouMean(word, commands);
+  }
+  const std::string help =
+      used.empty() ? "mend --help" : "mend " + used.front()->get_name() + " --help";
+  return "mend: error: " + what + " (see " + help + ")\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,6 +61,7 @@ int main(int argc, char** argv) {
       "mend"};
   app.set_version_flag("--version", VersionText());
   app.require_subcommand(1);
+  app.failure_message(FailureMessage);
   GlobalOptions global;
   app.add_option("--data-dir", global.data_dir,
                  "Directory holding mjcf/ and core/knowledge/ (default: $MEND_DATA_DIR, the "

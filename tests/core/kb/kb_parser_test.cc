@@ -243,7 +243,7 @@ TEST(KbParserTest, FiftyThousandNestedParenthesesAreADiagnosticNotAStackOverflow
     ASSERT_FALSE(parsed.ok());
     bool nesting = false;
     for (const Diagnostic& d : parsed.diagnostics) {
-      nesting = nesting || d.message == "lists nest more than 64 deep here; this list is left out";
+      nesting = nesting || d.message == "lists nest more than 64 deep here; the form is left out";
     }
     EXPECT_TRUE(nesting) << FormatDiagnostics(parsed.diagnostics);
   }
@@ -253,8 +253,8 @@ TEST(KbParserTest, FiftyThousandNestedParenthesesAreADiagnosticNotAStackOverflow
             "deep.kb:1:1: error: unbalanced "
             "parentheses: this '(' is never closed");
   EXPECT_THAT(FormatDiagnostics(deep.diagnostics),
-              ::testing::HasSubstr("deep.kb:1:79: error: lists nest more than 64 deep here; this "
-                                   "list is left out\n"));
+              ::testing::HasSubstr("deep.kb:1:79: error: lists nest more than 64 deep here; the "
+                                   "form is left out\n"));
 }
 
 std::string ReplaceAll(const std::string& text, char from, const std::string& to) {

@@ -38,17 +38,16 @@ TEST(SExprTest, UnclosedAtEndOfFileIsReportedAtTheOpeningParenthesis) {
   EXPECT_EQ(diagnostics[0].location.column, 3);
 }
 
-TEST(SExprTest, ListsNestedTooDeepAreLeftOutAndTheRestIsRead) {
+TEST(SExprTest, AFormNestedTooDeepIsLeftOutAndTheRestIsRead) {
   std::vector<Diagnostic> diagnostics;
-  const std::string deep =
-      "(A " + std::string(100, '(') + "x" + std::string(100, ')') + " B)\n(C)\n";
+  const std::string deep = "(A " + std::string(100, '(') + "x" + std::string(100, ')') + " B " +
+                           std::string(70, '(') + std::string(70, ')') + ")\n(C)\n";
   const std::vector<SExpr> forms = ReadSExprs(deep, "t.kb", &diagnostics);
-  ASSERT_EQ(diagnostics.size(), 1u);
+  ASSERT_EQ(diagnostics.size(), 1u);  // one error for the form, however deep it goes again
   EXPECT_EQ(FormatDiagnostic(diagnostics[0]),
-            "t.kb:1:67: error: lists nest more than 64 deep here; this list is left out");
-  ASSERT_EQ(forms.size(), 2u);
-  EXPECT_EQ(forms[0].items.back().atom, "B");  // what follows the deep list is kept
-  EXPECT_EQ(ToString(forms[1]), "(C)");
+            "t.kb:1:67: error: lists nest more than 64 deep here; the form is left out");
+  ASSERT_EQ(forms.size(), 1u);
+  EXPECT_EQ(ToString(forms[0]), "(C)");
   // 64 deep is allowed
   diagnostics.clear();
   ReadSExprs(std::string(64, '(') + std::string(64, ')'), "t.kb", &diagnostics);
@@ -61,8 +60,8 @@ TEST(SExprTest, ADeepListOpenAtColumnOneStillEndsTheForm) {
       ReadSExprs("(A " + std::string(70, '(') + "\n(B)\n", "t.kb", &diagnostics);
   ASSERT_EQ(diagnostics.size(), 2u);
   EXPECT_EQ(diagnostics[0].message, "unbalanced parentheses: this '(' is never closed");
-  ASSERT_EQ(forms.size(), 2u);
-  EXPECT_EQ(ToString(forms[1]), "(B)");
+  ASSERT_EQ(forms.size(), 1u);  // the too deep form is left out
+  EXPECT_EQ(ToString(forms[0]), "(B)");
 }
 
 TEST(SExprTest, QuoteFormShowsAHugeFormCut) {

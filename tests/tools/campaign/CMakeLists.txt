@@ -9,3 +9,6 @@ mend_add_test(tools_servo_reader_test SOURCES servo_reader_test.cc LIBS mend_exp
 mend_add_test(tools_canonical_toml_test SOURCES canonical_toml_test.cc LIBS mend_experiment)
 mend_add_test(tools_distribution_test SOURCES distribution_test.cc LIBS mend_experiment)
 mend_add_test(tools_svg_chart_test SOURCES svg_chart_test.cc LIBS mend_experiment)
+mend_add_test(tools_indexed_runner_test SOURCES indexed_runner_test.cc LIBS mend_experiment)
+mend_add_test(tools_provenance_test SOURCES provenance_test.cc LIBS mend_experiment)
+mend_add_test(tools_campaign_trial_test SOURCES campaign_trial_test.cc LIBS mend_experiment)

@@ -37,6 +37,8 @@ inline void ExpectSameSettings(const CampaignConfig& a, const CampaignConfig& b)
   EXPECT_EQ(a.policies, b.policies);
   EXPECT_EQ(a.budget, b.budget);
   EXPECT_EQ(a.retry_limit, b.retry_limit);
+  EXPECT_EQ(a.trial_sim_limit_s, b.trial_sim_limit_s);
+  EXPECT_EQ(a.trial_wall_limit_s, b.trial_wall_limit_s);
   EXPECT_EQ(a.jobs, b.jobs);
   EXPECT_EQ(a.plan, b.plan);
   EXPECT_EQ(a.rock, b.rock);

@@ -527,5 +527,69 @@ TEST(ReportBrowserTest, ChromiumShowsEveryChartWithTheSummaryNumbers) {
   std::cout << "report: " << dir << "/report.html\nscreenshot: " << png << "\n";
 }
 
+// A payload that, run as HTML, changes the page: the title, and an attribute of <body>.
+const std::string kPayload =
+    "<script>document.title='PWNED'</script><img src=x "
+    "onerror=\"document.body.setAttribute('data-pwned','1')\">";
+
+TEST(ReportBrowserTest, StringsFromFilesShowAsTextAndNeverRun) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  const std::string dir = TestDir("hostile");
+  WriteCampaign(dir);
+  // every string the report takes from the campaign's files: the config's name and path (from
+  // --config), a failure's label, action, explanation and outcomes (results.jsonl), the
+  // outcomes of the summary and of the snapshot index, and a tree's file name
+  json summary = Summary();
+  summary["name"] = "name " + kPayload;
+  summary["config"] = "config " + kPayload + ".toml";
+  summary["outcome_frequencies"][kPayload] = 2;
+  summary["moa_confusion"]["labels"].push_back(kPayload);
+  summary["moa_confusion"]["counts"][kPayload] = {{kPayload, 1}};
+  WriteText(dir + "/summary.json", summary.dump(2));
+  const std::string records = Records();
+  json record = json::parse(records.substr(0, records.find('\n')));
+  record["policy"] = "mend";
+  record["failures"] = {{{"node", 1},
+                         {"label", kPayload},
+                         {"action", kPayload},
+                         {"trigger", kPayload},
+                         {"explanation", {{"kind", kPayload}, {"reason", kPayload}}},
+                         {"true_causes", {kPayload}},
+                         {"diagnosis_correct", false},
+                         {"identified_outcome", kPayload},
+                         {"true_outcome", kPayload}}};
+  WriteText(dir + "/results.jsonl", records + record.dump() + "\n");
+  WriteText(dir + "/trees/" + std::string("<b onmouseover=x>kind") + ".svg", kTreeSvg);
+  WriteText(dir + "/snapshots/index.json",
+            json::array({{{"outcome", kPayload}, {"trial", 1}, {"policy", kPayload}}}).dump());
+  // a tree whose SVG carries a script and an event handler
+  WriteText(dir + "/trees/scripted.svg",
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" onload=\"document.body.setAttribute("
+            "'data-pwned','svg')\"><script>document.title='PWNED'</script>"
+            "<text x=\"1\" y=\"9\">tree</text></svg>\n");
+  std::string error;
+  ASSERT_TRUE(WriteReport(dir, &error)) << error;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_THAT(html, Not(HasSubstr("<script")));
+  EXPECT_THAT(html, Not(HasSubstr("<img src=x")));
+  EXPECT_THAT(html, Not(HasSubstr("onload=")));
+  EXPECT_THAT(html, Not(HasSubstr("<b onmouseover")));
+  EXPECT_THAT(html, HasSubstr("src=\"data:image/svg+xml;base64,"));   // the scripted tree
+  EXPECT_THAT(html, HasSubstr("<g id=\"graph0\" class=\"graph\">"));  // graphviz's, inline
+  const std::string url = "file://" + dir + "/report.html";
+  ASSERT_EQ(RunChromium(dir, "--dump-dom '" + url + "'", dir + "/dom.html"), 0)
+      << ReadText(dir + "/chromium.log");
+  const std::string dom = ReadText(dir + "/dom.html");
+  ASSERT_THAT(dom, HasSubstr("</html>")) << ReadText(dir + "/chromium.log");
+  // the payloads' effects: an attribute of <body>, the title
+  EXPECT_FALSE(std::regex_search(dom, std::regex("<body[^>]*data-pwned")));
+  EXPECT_THAT(dom, HasSubstr("<title>MEND campaign report: name &lt;script&gt;"));
+  EXPECT_THAT(dom, Not(HasSubstr("<img src=\"x\"")));
+  // the browser shows the payload as text: its serialised DOM escapes it again
+  EXPECT_THAT(dom, HasSubstr("name &lt;script&gt;document.title='PWNED'&lt;/script&gt;"));
+  EXPECT_THAT(dom, HasSubstr("config &lt;script&gt;"));
+  EXPECT_GE(Count(dom, "&lt;script&gt;document.title"), 5);
+}
+
 }  // namespace
 }  // namespace mend::campaign

@@ -1,0 +1,3 @@
+<mujoco model="m">
+  <worldbody/>
+</mujoco>

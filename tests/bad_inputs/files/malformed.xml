@@ -1,0 +1,5 @@
+<mujoco model="m">
+  <worldbody>
+    <body name="a">
+  </worldbody>
+</mujoco>

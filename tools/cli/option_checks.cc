@@ -1,0 +1,63 @@
+#include "tools/cli/option_checks.h"
+
+#include <cstdio>
+#include <string>
+
+#include "core/number_text.h"
+#include "tools/campaign/indexed_runner.h"
+
+namespace mend::tools {
+namespace {
+
+// "'TEXT' PROBLEM", with `expected` when the problem does not give the range ("is not a
+// finite number"); "" when `converted` holds a value (CLI11's "no error").
+template <typename T>
+std::string Refusal(const std::string& text, const core::Converted<T>& converted,
+                    const std::string& expected) {
+  if (converted.ok()) return "";
+  const std::string& problem = converted.problem;
+  const bool ranged = problem.find("range") != std::string::npos || problem.rfind("must", 0) == 0;
+  return "'" + text + "' " + problem + (ranged ? "" : "; expected " + expected);
+}
+
+std::string Shortest(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+}  // namespace
+
+CLI::Validator IntegerIn(std::int64_t lo, std::int64_t hi) {
+  const std::string expected = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+  return CLI::Validator(
+      [=](std::string& text) { return Refusal(text, core::ToInteger(text, lo, hi), expected); },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
+
+CLI::Validator NumberIn(double lo, double hi) {
+  const std::string expected = "a number in [" + Shortest(lo) + ", " + Shortest(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) { return Refusal(text, core::ToNumber(text, lo, hi), expected); },
+      "FLOAT in [" + Shortest(lo) + " - " + Shortest(hi) + "]");
+}
+
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::string& help) {
+  return command->add_option("--seed", *seed, help + " (0..2^63-1)")
+      ->check(IntegerIn(0, kMaxSeed))
+      ->capture_default_str();
+}
+
+CLI::Option* AddJobsOption(CLI::App* command, int* jobs, const std::string& what,
+                           const std::string& default_is) {
+  const int hardware = campaign::HardwareThreads();
+  return command
+      ->add_option("--jobs", *jobs,
+                   "Worker threads, " + what + " (default: " + default_is + "; " +
+                       std::to_string(hardware) + " hardware threads here). Capped at twice the " +
+                       "hardware threads (" + std::to_string(campaign::MaxJobs()) +
+                       ") and at one per item; the start-up line prints the count used")
+      ->check(IntegerIn(1, std::numeric_limits<int>::max()));
+}
+
+}  // namespace mend::tools
