@@ -15,8 +15,6 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `mend ARGS` through the shell from directory `cwd`; with `search_data_dir`, without
-// MEND_DATA_DIR (which CTest sets), so the binary must find its files itself.
 // A GoogleTest parameter name for a scenario name: "moa-left-touch" -> "moa_left_touch".
 struct ScenarioParamName {
   template <typename Info>
@@ -27,6 +25,8 @@ struct ScenarioParamName {
   }
 };
 
+// Runs `mend ARGS` through the shell from directory `cwd`; with `search_data_dir`, without
+// MEND_DATA_DIR (which CTest sets), so the binary must find its files itself.
 inline CliResult RunMend(const std::string& args, const std::string& cwd = "/tmp",
                          bool search_data_dir = false) {
   std::string command = "cd '" + cwd + "' && " + (search_data_dir ? "env -u MEND_DATA_DIR " : "") +

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Kills a running campaign with SIGKILL at five random moments, resuming it each time, and checks
 # that the final results.jsonl and summary.json equal those of an uninterrupted run, byte for
-# byte (issue 12). The moments are drawn from SEED (printed), so a failure can be replayed.
+# byte (issue 12). The moments are drawn from SEED, so that a failure can be replayed.
 #
 #   kill_resume_test.sh MEND CONFIG WORKDIR [SEED]
 set -euo pipefail
@@ -12,30 +12,34 @@ rm -rf "$work"
 mkdir -p "$work"
 
 echo "uninterrupted run"
-start=$(date +%s%N)
 "$mend" "${flags[@]}" --out "$work/whole" > "$work/whole.log" 2>&1 ||
   { cat "$work/whole.log"; echo "FAIL: the uninterrupted run failed"; exit 1; }
-whole_ms=$(( ($(date +%s%N) - start) / 1000000 ))
 records=$(wc -l < "$work/whole/results.jsonl")
-echo "  $records records in $whole_ms ms"
+echo "  $records records"
 
-# five kills, each after a random share (5-50%) of the uninterrupted run's wall time (a resumed
-# run has less left to do); at least three must land before the campaign's end
+# five kills at random moments: kill k waits until the records on disk reach a random target
+# (rising from kill to kill, always short of the end), then a random 0-150 ms more, so that
+# a kill can land between records or in the middle of one; at least three must land before
+# the campaign's end
 RANDOM=$seed
 dir=$work/killed
 partial=0
+lines() { if [ -f "$dir/results.jsonl" ]; then wc -l < "$dir/results.jsonl"; else echo 0; fi; }
 for kill in 1 2 3 4 5; do
   resume=()
   [ -f "$dir/config.toml" ] && resume=(--resume)
-  delay_ms=$(( whole_ms * (5 + RANDOM % 46) / 100 ))
+  low=$(( (kill - 1) * (records - 2) / 5 + 1 ))
+  target=$(( low + RANDOM % ((records - 2) / 5) ))
+  extra_ms=$(( RANDOM % 151 ))
   "$mend" "${flags[@]}" "${resume[@]}" --out "$dir" > "$work/kill$kill.log" 2>&1 &
   pid=$!
-  sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
+  while kill -0 "$pid" 2>/dev/null && [ "$(lines)" -lt "$target" ]; do sleep 0.01; done
+  sleep "0.$(printf '%03d' "$extra_ms")"
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
-  done_now=0
-  [ -f "$dir/results.jsonl" ] && done_now=$(wc -l < "$dir/results.jsonl")
-  echo "  kill $kill after $delay_ms ms${resume:+ (resumed)}: $done_now of $records records on disk"
+  done_now=$(lines)
+  echo "  kill $kill at $target records + $extra_ms ms${resume:+ (resumed)}: $done_now of" \
+    "$records records on disk"
   [ "$done_now" -lt "$records" ] && partial=$((partial + 1))
 done
 if [ "$partial" -lt 3 ]; then
