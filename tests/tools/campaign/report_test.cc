@@ -251,19 +251,20 @@ std::string Records() {
           {"diagnosis_correct", true},
           {"identified_outcome", "MISSED"},
           {"true_outcome", "MISSED"}};
-      json record = {{"trial", trial},
-                     {"seed", 100 + trial},
-                     {"policy", policy},
-                     {"world", json::object()},
-                     {"status", "success"},
-                     {"success", true},
-                     {"believed_success", true},
-                     {"false_success", false},
-                     {"actions", 12},
-                     {"info_actions", 3 + trial},
-                     {"vision_calls", 4},
-                     {"sim_time_s", 40.0},
-                     {"failures", std::string(policy) == "none" ? json::array() : json{failure}}};
+      json record = {
+          {"trial", trial},
+          {"seed", 100 + trial},
+          {"policy", policy},
+          {"world", json::object()},
+          {"status", "success"},
+          {"success", true},
+          {"believed_success", true},
+          {"false_success", false},
+          {"actions", 12},
+          {"info_actions", 3 + trial},
+          {"vision_calls", 4},
+          {"sim_time_s", 40.0},
+          {"failures", std::string(policy) == "none" ? json::array() : json::array({failure})}};
       text += record.dump() + "\n";
     }
   }
