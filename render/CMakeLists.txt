@@ -11,6 +11,7 @@ add_library(mend_render
   image_io.cc
   image_noise.cc
   object_locator.cc
+  object_window.cc
   outline_edges.cc
   stereo_capture.cc
   stereo_rectifier.cc

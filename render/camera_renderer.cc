@@ -115,6 +115,20 @@ void HideBodies(const mjModel* m, const std::vector<bool>& hidden, mjvScene* sce
   scene->ngeom = kept;
 }
 
+// Narrows both of the scene's cameras to `window` of a width x height image: the near-plane
+// rectangle of those pixels, so that the window's viewport shows them at the same scale.
+// mujoco 2.2.2 sets a frustum's left and right from its centre and the viewport's aspect.
+void NarrowFrustum(int width, int height, const PixelWindow& window, mjvScene* scene) {
+  for (mjvGLCamera& camera : scene->camera) {
+    const double pixel = (camera.frustum_top - camera.frustum_bottom) / height;
+    const double top = camera.frustum_top - window.y * pixel;
+    camera.frustum_center +=
+        static_cast<float>((window.x + window.width / 2.0 - width / 2.0) * pixel);
+    camera.frustum_top = static_cast<float>(top);
+    camera.frustum_bottom = static_cast<float>(top - window.height * pixel);
+  }
+}
+
 }  // namespace
 
 CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int height,
@@ -124,6 +138,15 @@ CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int heig
                       " exceeds the off-screen buffer " + std::to_string(impl_->context.offWidth) +
                       "x" + std::to_string(impl_->context.offHeight) +
                       " (raise <visual><global offwidth offheight>)");
+  }
+  const PixelWindow full{0, 0, width, height};
+  const PixelWindow window = frame.window.value_or(full);
+  if (window.width <= 0 || window.height <= 0 || window.x < 0 || window.y < 0 ||
+      window.x + window.width > width || window.y + window.height > height) {
+    throw RenderError("window " + std::to_string(window.width) + "x" +
+                      std::to_string(window.height) + " at (" + std::to_string(window.x) + ", " +
+                      std::to_string(window.y) + ") is not inside the " + std::to_string(width) +
+                      "x" + std::to_string(height) + " image");
   }
   const mjModel* m = impl_->model;
   impl_->camera.type = mjCAMERA_FIXED;
@@ -141,15 +164,17 @@ CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int heig
     std::copy_n(saved.xmat.begin(), 9, data->cam_xmat + 9 * camera);
   }
   if (!frame.hidden_bodies.empty()) HideBodies(m, frame.hidden_bodies, &impl_->scene);
-  mjrRect viewport{0, 0, width, height};
+  if (window != full) NarrowFrustum(width, height, window, &impl_->scene);
+  mjrRect viewport{0, 0, window.width, window.height};
   // several renderers share a thread's GL context (one per scene): bind this one's buffer
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   mjr_render(viewport, &impl_->scene, &impl_->context);
 
-  std::vector<unsigned char> rgb(width * height * 3);
-  std::vector<float> depth(frame.depth ? width * height : 0);
+  const int pixels = window.width * window.height;
+  std::vector<unsigned char> rgb(pixels * 3);
+  std::vector<float> depth(frame.depth ? pixels : 0);
   mjr_readPixels(rgb.data(), frame.depth ? depth.data() : nullptr, viewport, &impl_->context);
-  return ConvertPixels(m, width, height, rgb, depth);
+  return ConvertPixels(m, window.width, window.height, rgb, depth);
 }
 
 }  // namespace mend::render

@@ -3,6 +3,7 @@
 #define MEND_RENDER_CAMERA_RENDERER_H_
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/camera_model.h"
@@ -22,12 +23,22 @@ struct CameraImage {
                                    // when the frame was rendered without it
 };
 
+// A rectangle of an image in pixels: columns x..x+width-1, rows y..y+height-1 from the top.
+struct PixelWindow {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool operator==(const PixelWindow&) const = default;
+};
+
 // What one render draws and reads back.
 struct FrameOptions {
   bool depth = true;  // read the depth buffer back (an RGB camera has none: the EYE's pair)
   // by body id: true for a body whose geoms are left out (a belief render shows only what
   // MEND knows); empty: every body is drawn
   std::vector<bool> hidden_bodies;
+  // when set, only this window of the width x height image is rendered, at the image's
+  // pixel scale (an off-axis frustum: the same pixels as the full render's, for a fraction
+  // of the cost), and the image returned is the window's size
+  std::optional<PixelWindow> window;
 };
 
 // How images are rendered. Both settings cost speed; anti-aliasing also blurs depth at
@@ -51,7 +62,8 @@ class CameraRenderer {
   // Renders camera `camera` (id) of the current state of `data` at width x height. With
   // `pose`, the camera is placed there instead of where the model puts it (a camera whose
   // true pose differs from its calibration). `frame` says what is drawn and read back.
-  // Throws RenderError if the size exceeds the off-screen buffer.
+  // Throws RenderError if the size exceeds the off-screen buffer, or `frame.window` is empty
+  // or not inside the image.
   CameraImage Render(mjData* data, int camera, int width, int height,
                      const CameraPose* pose = nullptr, const FrameOptions& frame = {});
 

@@ -38,6 +38,8 @@ core::LocateResult NotFound(const std::string& detail) {
 ObjectEstimate LocateObject(const StereoPair& pair, const ColourClass& colour,
                             const std::string& name, const LocatorOptions& options) {
   ObjectEstimate estimate;
+  estimate.image_width = pair.left.width;
+  estimate.image_height = pair.left.height;
   const RectifiedPair rectified = Rectify(pair);
   const cv::Mat* images[2] = {&rectified.left, &rectified.right};
   const char* sides[2] = {"left", "right"};

@@ -29,6 +29,7 @@ struct ObjectEstimate {
   core::Vec3 stereo_centroid{};   // the blob centroids triangulated by their disparity
   int left_pixels = 0, right_pixels = 0;
   int outline_points = 0;
+  int image_width = 0, image_height = 0;  // of the pair analysed (a window of it, foveated)
 };
 
 // Finds the object of colour `colour` (named `name` in the messages) in both images of the

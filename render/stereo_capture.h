@@ -32,7 +32,8 @@ struct StereoPair {
 // model and `calibration` (mjData posed as the EYE believes: after mj_kinematics, head at
 // its commanded angles). With `true_poses`, the images are rendered from those camera poses
 // instead (left, right): the physical cameras are not where the calibration says. `frame`
-// says what both renders draw and read back (the depth, the bodies left out).
+// says what both renders draw and read back (the depth, the bodies left out, the window:
+// the same in both images, whose calibrations then describe the window's pixels).
 StereoPair CaptureStereo(CameraRenderer* renderer, mjData* scene, const mjData* calibration,
                          const StereoRig& rig,
                          const std::array<CameraPose, 2>* true_poses = nullptr,

@@ -1,7 +1,8 @@
 // The EYE's time budget (issue 11: a stereo pair plus LOCATE's processing within 25 ms on the
-// project's 2-core machine): one LOCATE as MEND calls it (the belief pose, both cameras
-// rendered with anti-aliasing and read back, the image noise, rectification, segmentation,
-// outline matching and the descriptor fit), and its parts, at both image sizes.
+// project's 2-core machine): one LOCATE as MEND calls it (the belief pose, the coarse pair
+// and the rock's window rendered with anti-aliasing and read back, the image noise,
+// rectification, segmentation, outline matching and the descriptor fit), the same without
+// the fovea (the whole full-size pair), and its parts, at both image sizes.
 //   build/bench/eye/bench_eye --benchmark_format=json
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -40,21 +41,24 @@ std::string Scene() {
   return std::string(MEND_BENCH_DATA_DIR) + "/mjcf/pickup.xml";
 }
 
-sim::EyeConfig Config(int width, int multisamples) {
+sim::EyeConfig Config(int width, int multisamples, bool foveate = true) {
   sim::EyeConfig config;
+  config.foveate = foveate;
   config.width = width;
   config.height = width * 3 / 4;
   config.render.multisamples = multisamples;
   return config;
 }
 
-// state.range(0): image width (height 3/4 of it); range(1): MSAA samples.
+// state.range(0): image width (height 3/4 of it); range(1): MSAA samples; range(2): 1 for
+// the fovea (MEND's default), 0 for the whole pair.
 void BM_PairAndLocate(benchmark::State& state) {
   render::EnsureThreadGlContext();
   sim::World world(Scene());
   sim::ErrorSources errors;
   sim::MujocoArm arm(&world, &errors);
-  sim::MujocoEye eye(&world, &arm, nullptr, Config(state.range(0), state.range(1)));
+  sim::MujocoEye eye(&world, &arm, nullptr,
+                     Config(state.range(0), state.range(1), state.range(2) != 0));
   if (eye.Locate("ROCK1").completion != core::Completion::kCompleted) {
     state.SkipWithError("the rock is not located in the bench scene");
     return;
@@ -67,12 +71,12 @@ void BM_PairAndLocate(benchmark::State& state) {
   ReportProcessCpu(state, cpu);
 }
 BENCHMARK(BM_PairAndLocate)
-    ->ArgNames({"width", "msaa"})
-    ->Args({640, 4})
-    ->Args({640, 2})
-    ->Args({640, 0})
-    ->Args({320, 4})
-    ->Args({320, 0})
+    ->ArgNames({"width", "msaa", "fovea"})
+    ->Args({640, 4, 1})
+    ->Args({640, 4, 0})
+    ->Args({640, 0, 0})
+    ->Args({320, 4, 1})
+    ->Args({320, 4, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

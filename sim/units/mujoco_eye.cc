@@ -112,18 +112,24 @@ void MujocoEye::UpdateBelief() {
 }
 
 render::StereoPair MujocoEye::Capture() {
+  return CaptureObserved(rig_, std::nullopt);
+}
+
+render::StereoPair MujocoEye::CaptureObserved(const render::StereoRig& rig,
+                                              const std::optional<render::PixelWindow>& window) {
   UpdateBelief();
   mjData* d = world_->data();
   mj_kinematics(world_->model(), d);
   mj_camlight(world_->model(), d);
   render::FrameOptions rgb_only;
   rgb_only.depth = false;  // a camera measures light, not distance
+  rgb_only.window = window;
   std::optional<std::array<render::CameraPose, 2>> truth;
   if (calibration_ != nullptr && !calibration_->none()) {
-    truth = calibration_->TruePoses(d, rig_.left, rig_.right);
+    truth = calibration_->TruePoses(d, rig.left, rig.right);
   }
   render::StereoPair pair =
-      render::CaptureStereo(Renderer(), d, belief_, rig_, truth ? &*truth : nullptr, rgb_only);
+      render::CaptureStereo(Renderer(), d, belief_, rig, truth ? &*truth : nullptr, rgb_only);
   // the noise of capture k depends on (seed, k, camera) only: not on threads or call order
   const uint64_t capture = TrialSeed(config_.noise_seed, captures_++);
   render::AddImageNoise(&pair.left, config_.noise_sigma, TrialSeed(capture, 0));
@@ -157,6 +163,19 @@ render::ObjectEstimate MujocoEye::LocateDetailed(const std::string& object) {
     render::ObjectEstimate estimate;
     estimate.result = NotFound(why);
     return estimate;
+  }
+  if (config_.foveate) {
+    // a coarse look for the object's window, then that window at full scale; the whole pair
+    // where the coarse look finds no window or the window's estimate fails (the full image
+    // decides what is out of view, cut or unmatched)
+    const render::StereoPair coarse = CaptureObserved(render::CoarseRig(rig_, config_.window), {});
+    const std::optional<render::PixelWindow> window =
+        render::ObjectWindow(coarse, colour, rig_.width, rig_.height, config_.window);
+    if (window) {
+      render::ObjectEstimate estimate =
+          render::LocateObject(CaptureObserved(rig_, window), colour, object, config_.locator);
+      if (estimate.result.completion == core::Completion::kCompleted) return estimate;
+    }
   }
   return render::LocateObject(Capture(), colour, object, config_.locator);
 }

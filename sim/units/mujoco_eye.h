@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "render/camera_renderer.h"
 #include "render/hand_locator.h"
 #include "render/object_locator.h"
+#include "render/object_window.h"
 #include "render/stereo_capture.h"
 #include "sim/errors/camera_calibration_error.h"
 #include "sim/physics/world.h"
@@ -38,6 +40,11 @@ struct EyeConfig {
   // of this eye draws from (noise_seed, k) whatever else ran before or beside it
   uint64_t noise_seed = 0;
   render::LocatorOptions locator;
+  // LOCATE renders the full-scale pair only in the object's window, found in a coarse pair
+  // (render/object_window.h): the same estimate, since the window holds the object and its
+  // surround at the same pixels, for a quarter of the time (bench/eye); false: the whole pair
+  bool foveate = true;
+  render::ObjectWindowOptions window;
   render::HandLocatorOptions hand;
 };
 
@@ -65,7 +72,8 @@ class MujocoEye : public core::EyeUnit {
   core::LocateResult Locate(const std::string& object) override;
   core::LocateResult LocateRelativeToHand(const std::string& object) override;
 
-  // LOCATE with what the images showed (visible-surface centroid, pixel counts).
+  // LOCATE with what the images showed (visible-surface centroid, pixel counts). With
+  // config.foveate, from a coarse pair and the object's window at full scale.
   render::ObjectEstimate LocateDetailed(const std::string& object);
 
   // The stereo pair as the head sees it now (true head pose, believed calibration): RGB
@@ -87,6 +95,9 @@ class MujocoEye : public core::EyeUnit {
 
  private:
   void UpdateBelief();
+  // An observed pair through `rig` (only `window` of it when given), with its noise.
+  render::StereoPair CaptureObserved(const render::StereoRig& rig,
+                                     const std::optional<render::PixelWindow>& window);
   // The colour of `object`'s geom, or a reason why it has none.
   bool ObjectColour(const std::string& object, render::ColourClass* colour, std::string* why);
 

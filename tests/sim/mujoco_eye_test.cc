@@ -8,7 +8,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "render/camera_renderer.h"
 #include "render/stereo_capture.h"
@@ -31,27 +33,41 @@ class MujocoEyeTest : public ::testing::Test {
   int rock_ = RequireBody(world_.model(), "rock1", world_.path());
 };
 
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Each placement under three noise draws: the position within the 10 mm target every time;
+// the size and support level, whose single draws spread more (eye-eval's height p95 is about
+// 10 mm), within 5 mm in the median draw, so that a bias fails and a tail draw does not.
 TEST_F(MujocoEyeTest, LocateOnFixedPlacementsIsWithinTheTarget) {
   const RockPose placements[] = {{0.6, 0, 0},       {0.5, -0.2, 0.7}, {0.65, 0.15, 2.2},
                                  {0.45, -0.3, 1.4}, {0.7, -0.1, 2.9}, {0.42, 0.2, 0.2}};
   uint64_t seed = 0;
   for (const RockPose& pose : placements) {
-    EyeConfig config;
-    config.noise_seed = ++seed;  // another noise draw for each placement
-    MujocoEye eye(&world_, &arm_, nullptr, config);
     ASSERT_TRUE(PlaceRock(&world_, rock_, pose));
-    const core::LocateResult located = eye.Locate("ROCK1");
-    ASSERT_EQ(located.completion, core::Completion::kCompleted) << located.detail;
     const core::Vec3 truth = TrueBodyPosition(world_, rock_);
-    EXPECT_LT(core::Norm(located.location - truth), 0.010) << located.detail;
+    std::vector<double> widths, heights, supports;
+    for (int draw = 0; draw < 3; ++draw) {
+      EyeConfig config;
+      config.noise_seed = ++seed;  // another noise draw each time
+      MujocoEye eye(&world_, &arm_, nullptr, config);
+      const core::LocateResult located = eye.Locate("ROCK1");
+      ASSERT_EQ(located.completion, core::Completion::kCompleted) << located.detail;
+      EXPECT_LT(core::Norm(located.location - truth), 0.010) << located.detail;
+      widths.push_back(located.width);
+      heights.push_back(located.height);
+      supports.push_back(located.support_level);
+      const double long_axis = std::atan2(located.orientation[1], located.orientation[0]);
+      const double off = std::remainder(long_axis - pose.yaw, M_PI);
+      EXPECT_LT(std::abs(off), 0.15) << "orientation " << long_axis << " for yaw " << pose.yaw;
+      EXPECT_NEAR(core::Dot(located.orientation, located.grasp_direction), 0.0, 1e-9);
+    }
     // 6 x 5 x 6 cm: the fingers close across the 5 cm side, the long axis is the 6 cm one
-    EXPECT_NEAR(located.width, 0.05, 0.005);
-    EXPECT_NEAR(located.height, 0.06, 0.005);
-    EXPECT_NEAR(located.support_level, 0.0, 0.005);
-    const double long_axis = std::atan2(located.orientation[1], located.orientation[0]);
-    const double off = std::remainder(long_axis - pose.yaw, M_PI);
-    EXPECT_LT(std::abs(off), 0.15) << "orientation " << long_axis << " for yaw " << pose.yaw;
-    EXPECT_NEAR(core::Dot(located.orientation, located.grasp_direction), 0.0, 1e-9);
+    EXPECT_NEAR(Median(widths), 0.05, 0.005) << "yaw " << pose.yaw;
+    EXPECT_NEAR(Median(heights), 0.06, 0.005) << "yaw " << pose.yaw;
+    EXPECT_NEAR(Median(supports), 0.0, 0.005) << "yaw " << pose.yaw;
   }
 }
 
@@ -105,6 +121,51 @@ TEST_F(MujocoEyeTest, RockOutOfViewIsNotFound) {
   const core::LocateResult result = eye.Locate("ROCK1");
   EXPECT_EQ(result.completion, core::Completion::kNotFound);
   EXPECT_THAT(result.detail, HasSubstr("ROCK1 not seen in the left image"));
+}
+
+// The foveated LOCATE (a coarse pair, then the rock's window at full scale) gives what the
+// whole full-scale pair gives, on noise-free images (the noise draws differ between the two).
+TEST_F(MujocoEyeTest, TheFoveatedEstimateIsTheWholePairsEstimate) {
+  const RockPose placements[] = {{0.6, 0, 0},       {0.5, -0.2, 0.7}, {0.65, 0.15, 2.2},
+                                 {0.45, -0.3, 1.4}, {0.7, -0.1, 2.9}, {0.42, 0.2, 0.2}};
+  EyeConfig foveated, whole;
+  foveated.noise_sigma = whole.noise_sigma = 0;
+  whole.foveate = false;
+  MujocoEye fovea_eye(&world_, &arm_, nullptr, foveated), whole_eye(&world_, &arm_, nullptr, whole);
+  for (const RockPose& pose : placements) {
+    ASSERT_TRUE(PlaceRock(&world_, rock_, pose));
+    const render::ObjectEstimate a = fovea_eye.LocateDetailed("ROCK1");
+    const render::ObjectEstimate b = whole_eye.LocateDetailed("ROCK1");
+    ASSERT_EQ(a.result.completion, core::Completion::kCompleted) << a.result.detail;
+    ASSERT_EQ(b.result.completion, core::Completion::kCompleted) << b.result.detail;
+    // the window is a small part of the image, and holds all of the rock's pixels
+    EXPECT_LT(a.image_width * a.image_height, 640 * 480 / 4);
+    EXPECT_EQ(b.image_width, 640);
+    EXPECT_NEAR(a.left_pixels, b.left_pixels, 0.01 * b.left_pixels);
+    EXPECT_LT(core::Norm(a.result.location - b.result.location), 0.001) << a.result.detail;
+    EXPECT_NEAR(a.result.width, b.result.width, 0.001);
+    EXPECT_NEAR(a.result.height, b.result.height, 0.001);
+    EXPECT_NEAR(a.result.support_level, b.result.support_level, 0.001);
+  }
+}
+
+// Where the rock is cut by the image's border, the foveated LOCATE says so as the whole pair
+// does (its window lies on that border).
+TEST_F(MujocoEyeTest, ARockCutByTheBorderIsNotFoundWithOrWithoutTheFovea) {
+  EyeConfig whole;
+  whole.foveate = false;
+  MujocoEye fovea_eye(&world_, &arm_), whole_eye(&world_, &arm_, nullptr, whole);
+  int cut = 0;
+  for (double y = 0.2; y < 0.8 && cut < 2; y += 0.02) {
+    ASSERT_TRUE(PlaceRock(&world_, rock_, {0.6, y, 0.3}));
+    const core::LocateResult b = whole_eye.Locate("ROCK1");
+    if (b.detail.find("cut by the border") == std::string::npos) continue;
+    ++cut;
+    const core::LocateResult a = fovea_eye.Locate("ROCK1");
+    EXPECT_EQ(a.completion, core::Completion::kNotFound) << "y " << y << ": " << a.detail;
+    EXPECT_EQ(a.detail, b.detail);
+  }
+  EXPECT_EQ(cut, 2) << "no placement of the sweep is cut by the border";
 }
 
 TEST_F(MujocoEyeTest, UnknownObjectIsNotFound) {

@@ -29,6 +29,7 @@ struct EyeEvalOptions {
       std::to_string(sim::EyeConfig{}.width) + "x" + std::to_string(sim::EyeConfig{}.height);
   double image_noise = sim::EyeConfig{}.noise_sigma;
   int antialiasing = sim::EyeConfig{}.render.multisamples;
+  std::string fovea = sim::EyeConfig{}.foveate ? "on" : "off";
 };
 
 nlohmann::json StatsJson(const sim::ErrorStats& stats);
@@ -95,6 +96,7 @@ sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& option
   config.eye.height = options.resolution == "320x240" ? 240 : 480;
   config.eye.noise_sigma = options.image_noise;
   config.eye.render.multisamples = options.antialiasing;
+  config.eye.foveate = options.fovea == "on";
   const sim::EyeEvalSummary summary = campaign::RunEyeCampaign(scene, config, options.jobs);
   std::printf("calibration error sigma %.3f m / %.2f deg per axis:\n", sigma, sigma / 0.01);
   PrintRow("LOCATE position", summary.locate, options.placements);
@@ -122,9 +124,9 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
   const int workers = campaign::ClampJobs(options.jobs, options.placements - 1);
   std::printf(
       "mend eye-eval: %d placements, seed %llu, %s images, %dx anti-aliasing, noise sigma %.1f "
-      "levels, %d worker thread(s)\n",
+      "levels, fovea %s, %d worker thread(s)\n",
       options.placements, static_cast<unsigned long long>(options.seed), options.resolution.c_str(),
-      options.antialiasing, options.image_noise, workers);
+      options.antialiasing, options.image_noise, options.fovea.c_str(), workers);
   const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, 0.0);
   const bool miscalibrated = options.calibration_error > 0;
   const sim::EyeEvalSummary biased =
@@ -150,6 +152,7 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     json["resolution"] = options.resolution;
     json["image_noise_sigma"] = options.image_noise;
     json["antialiasing"] = options.antialiasing;
+    json["fovea"] = options.fovea == "on";
     json["zero_calibration_error"] = SweepJson(ideal);
     json["target_locate_met"] = locate_met;
     json["target_lrth_met"] = lrth_met;
@@ -214,6 +217,13 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
                    "Samples per pixel of the rendered images (MSAA; 0: one, edges quantised to "
                    "whole pixels)")
       ->check(CLI::IsMember({0, 2, 4, 8}))
+      ->capture_default_str();
+  command
+      ->add_option("--fovea", options->fovea,
+                   "on: LOCATE renders a quarter-size pair to find the rock, then only the "
+                   "rock's window at full size (the same pixels there, about a quarter of the "
+                   "time); off: the whole full-size pair")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   command->callback([=] { *exit_code = RunEyeEval(*global, *options); });
 }
