@@ -126,7 +126,10 @@ nlohmann::json DiscoveryRecordJson(const DiscoveryRecord& r) {
         {"identified", o.chain->moa ? json(IdentifiedName(*o.chain->moa)) : json(nullptr)},
         {"moa_result", o.chain->moa ? json(o.chain->moa->result) : json(nullptr)},
         {"decision", o.chain->decision},
-        {"why", o.chain->why}};
+        {"why", o.chain->why},
+        {"follow_up", o.chain->follow_up},
+        {"recovery_asked_for_aid", o.chain->recovery_asked_for_aid},
+        {"lifted", o.chain->lifted}};
   }
   return record;
 }
@@ -168,10 +171,13 @@ nlohmann::json DiscoveryJson(const DiscoveryReportInfo& info, const DiscoveryCam
   j["anomaly_recall"] = t.uncatalogued_cases == 0 ? json(nullptr) : json(t.anomaly_recall());
   j["uncatalogued_failures"] = t.uncatalogued_cases;
   j["anomalies_reported"] = t.anomaly_reported;
+  j["anomalies_reported_by_moa"] = t.anomaly_reported_by_moa;
+  j["anomalies_reported_by_recovery"] = t.anomaly_reported_by_recovery;
   j["chain_accuracy"] = t.chain_cases == 0 ? json(nullptr) : json(t.chain_accuracy());
   j["chain_cases"] = t.chain_cases;
   j["chain_correct"] = t.chain_correct;
   j["chain_reached_moa"] = t.chain_reached_moa;
+  j["chain_anomalies_reported"] = t.chain_anomalies_reported;
   j["min_tests"] = MinimumTestsJson(t.min_tests);
   j["shipped_min_tests"] = MinimumTestsJson(t.shipped_min_tests);
   j["records"] = json::array();
@@ -228,17 +234,22 @@ void Accuracy(const DiscoveryTables& t, std::ostringstream& md) {
      << t.moa_same_recovery << " / " << t.moa_cases << " = "
      << (t.moa_cases ? Fixed(t.moa_recovery_accuracy(), 3) : std::string("n/a")) << "."
      << "\n\nOver every failure of the action, uncatalogued states included (right: the label "
-        "identified, or `anomaly` for an uncatalogued state): **"
+        "identified; for an uncatalogued state, `anomaly`, or with `--policy mend` an outcome "
+        "whose recovery then asked for human aid): **"
      << t.all_correct << " / " << t.all_cases << " = "
      << (t.all_cases ? Fixed(t.moa_accuracy_all(), 3) : std::string("n/a"))
-     << "** (target 0.90). Anomaly recall, the uncatalogued states MOA called an anomaly: **"
+     << "** (target 0.90). Anomaly recall, the uncatalogued states reported as anomalies: **"
      << t.anomaly_reported << " / " << t.uncatalogued_cases << " = "
      << (t.uncatalogued_cases ? Fixed(t.anomaly_recall(), 3) : std::string("n/a"))
-     << "** (target 0.5).";
+     << "** (target 0.5): " << t.anomaly_reported_by_moa << " by MOA, "
+     << t.anomaly_reported_by_recovery << " by the recovery that followed.";
   if (t.chain_cases > 0) {
     md << " MEND's whole chain (FRA, DECIDER, then MOA; `--policy mend`), right as above: **"
        << t.chain_correct << " / " << t.chain_cases << " = " << Fixed(t.chain_accuracy(), 3)
-       << "** (target 0.90); it reached MOA in " << t.chain_reached_moa << ".";
+       << "** (target 0.90); it reached MOA in " << t.chain_reached_moa << ", and reported "
+       << t.chain_anomalies_reported
+       << " uncatalogued states as anomalies (its MOA, or human aid asked for then or after "
+          "its recovery).";
   }
   md << "\n\n### Confusion matrix\n\nRows: the label; columns: what MOA identified "
         "(`anomaly`: every outcome eliminated; `ambiguous`: no test separates the rest).\n\n";

@@ -37,6 +37,8 @@ DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoveryS
         trial, knowledge, handler, {&handler}, {},
         [&](sim::World* world, sim::ErrorSources* errors) { handler.SetWorld(world, errors); });
     record.fault = result.fault;
+    if (handler.observation().chain)
+      handler.mutable_observation().chain->lifted = result.score.success;
   } catch (const std::exception& e) {
     record.kind = "error";
     record.observation = std::move(handler.mutable_observation());

@@ -72,11 +72,13 @@ std::string UncataloguedKind(const std::string& description) {
   return kind.empty() ? "uncatalogued" : kind;
 }
 
-ChainValue RunChain(const recovery::OutcomeModels& models, core::RecoveryContext& context) {
-  recovery::MendRecoveryHandler mend(models);
-  mend.Recover(context);
+ChainValue RunChain(recovery::MendRecoveryHandler& mend, core::RecoveryContext& context,
+                    core::RecoveryDecision* decision) {
+  const std::size_t before = mend.episodes().size();
+  core::RecoveryDecision made = mend.Recover(context);
+  if (decision != nullptr) *decision = std::move(made);
   ChainValue chain;
-  if (mend.episodes().empty()) return chain;
+  if (mend.episodes().size() == before) return chain;
   const recovery::RecoveryEpisode& episode = mend.episodes().back();
   if (episode.chosen) chain.explanation = recovery::ToString(*episode.chosen);
   chain.decider = episode.decider;
@@ -185,6 +187,18 @@ core::RecoveryDecision DiscoveryHandler::Recover(core::RecoveryContext& context)
   const core::TraceNode* node = context.trace.Find(context.failed_node);
   const std::string action = node == nullptr ? "" : node->call.action;
   const std::string failure = ToString(context.failure);
+  if (mend_ != nullptr) {
+    // a failure after the chain's decision was carried out: policy mend goes on recovering
+    core::RecoveryDecision decision;
+    const ChainValue later = RunChain(*mend_, context, &decision);
+    ChainValue& chain = *observation_.chain;
+    chain.follow_up.push_back(later.decision.empty() ? "no episode"
+                                                     : later.decision + ": " + later.why);
+    if (later.decision == recovery::DecisionName(recovery::RecoveryEpisode::Decision::kHumanAid)) {
+      chain.recovery_asked_for_aid = true;
+    }
+    return decision;
+  }
   if (action != model_.action || observation_.kind == DiscoveryObservation::Kind::kActionFailed) {
     // the failure that ended the plan: before the action, or after it completed (e.g. a
     // GRASP that closed on nothing after an untriggered OUTSIDE-GRASP)
@@ -219,9 +233,13 @@ core::RecoveryDecision DiscoveryHandler::Recover(core::RecoveryContext& context)
   // then MEND's own analysis, from the same state
   observation_.moa = MoaValueOf(recovery::RunOutcomeAnalysis(model_, context));
   if (chain_ != nullptr) {
+    // the chain from the same state, and the trial goes on under its decision
     physics.Restore();
     context.world = belief;
-    observation_.chain = RunChain(*chain_, context);
+    mend_ = std::make_unique<recovery::MendRecoveryHandler>(*chain_);
+    core::RecoveryDecision decision;
+    observation_.chain = RunChain(*mend_, context, &decision);
+    return decision;
   }
   return core::RecoveryDecision::Abort("outcome discovery: " + action + " failed (" + failure +
                                        "); outcome " + observation_.label.outcome +

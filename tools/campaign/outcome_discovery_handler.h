@@ -1,17 +1,20 @@
 // Outcome discovery's probe inside one trial (`mend discover`): a recovery handler that, on the
 // first failure of the modelled action, labels what really happened (sim/outcome_labeller.h),
 // reads every test of the outcome model in that same physical state, then runs MEND's own
-// multiple outcome analysis and aborts the trial. Scoring only: the labels never reach MEND.
+// multiple outcome analysis and aborts the trial; with the chain (policy mend), runs it from
+// the same state and lets the trial go on under it. Scoring only: the labels never reach MEND.
 #ifndef MEND_TOOLS_CAMPAIGN_OUTCOME_DISCOVERY_HANDLER_H_
 #define MEND_TOOLS_CAMPAIGN_OUTCOME_DISCOVERY_HANDLER_H_
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/exec/recovery_handler.h"
 #include "core/exec/trace_event.h"
+#include "recovery/mend_recovery_handler.h"
 #include "recovery/moa_recovery_handler.h"
 #include "recovery/multiple_outcome_analysis.h"
 #include "recovery/outcome_model.h"
@@ -83,12 +86,33 @@ struct MoaValue {
 
 // What MEND's whole chain (policy mend: FRA, then DECIDER, then MOA when DECIDER sends the
 // reason there) concluded about the failure, run from the failure state.
+// The chain's decision is then carried out: the trial goes on under policy mend, and the
+// episodes of the failures that follow are kept (thesis 5.2.5: a state MOA took for a
+// catalogued outcome it is not shows itself when that outcome's recovery fails).
 struct ChainValue {
   std::string explanation;      // FRA's chosen explanation ("" when none)
   std::string decider;          // DECIDER's class of it
   std::optional<MoaValue> moa;  // when DECIDER sent it to multiple outcome analysis
   std::string decision;         // the episode's decision: "patched", "human_aid", ...
   std::string why;
+  // the later episodes of the trial, in order: "decision: why"
+  std::vector<std::string> follow_up;
+  // a later episode asked for human aid: MEND reported that it could not go on (no
+  // explanation, a constraint, an empty candidate set) instead of recovering a wrong outcome
+  bool recovery_asked_for_aid = false;
+  bool lifted = false;  // the ground truth at the trial's end: the rock lifted (scoring only)
+
+  // MOA identified an outcome and the recovery that followed asked for aid: the anomaly
+  // reported by the recovery (thesis 5.2.5, the second kind of anomalous situation)
+  bool anomaly_after_recovery() const {
+    return moa && moa->result == "identified" && recovery_asked_for_aid;
+  }
+  // the chain reported the state as beyond its knowledge rather than take it for a wrong
+  // outcome: its MOA eliminated every outcome, it asked for human aid at once, or the
+  // recovery that followed its decision (an outcome's, or a SIMPLE reason's) asked for it
+  bool reported_anomaly() const {
+    return (moa && moa->result == "anomaly") || decision == "human_aid" || recovery_asked_for_aid;
+  }
 };
 
 struct DiscoveryObservation {
@@ -122,8 +146,9 @@ std::string UncataloguedKind(const std::string& description);
 
 // Install as the trial's recovery handler and as an executive observer, and give it the world
 // from RunTrial's world_ready. It captures the rock when `model.action` is initiated, labels the
-// truth when it completes and, on its first failure, does the discovery and aborts. A failure
-// of any other action aborts too. Not thread-safe: one per trial.
+// truth when it completes and, on its first failure, does the discovery and aborts (with the
+// chain: carries out the chain's decision, and policy mend recovers every later failure). A
+// failure of any other action before it aborts too. Not thread-safe: one per trial.
 class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObserver {
  public:
   // `model` must outlive the handler; `rock_body` is the MJCF body of the action's object.
@@ -153,6 +178,7 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
   std::string rock_body_;
   SnapshotWanted snapshot_wanted_;
   const recovery::OutcomeModels* chain_;
+  std::unique_ptr<recovery::MendRecoveryHandler> mend_;  // the chain, once it ran
   sim::World* world_ = nullptr;
   sim::ErrorSources* errors_ = nullptr;
   int node_ = -1;  // the modelled action's node, once initiated
@@ -163,9 +189,10 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
 // A MoaValue from MEND's analysis.
 MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis);
 
-// Runs policy mend's recovery (FRA, DECIDER, MOA) on `context` and says what it concluded; the
-// decision itself is dropped.
-ChainValue RunChain(const recovery::OutcomeModels& models, core::RecoveryContext& context);
+// Runs policy mend's recovery (FRA, DECIDER, MOA) on `context` with `mend` and says what it
+// concluded; `decision` (when given) receives the decision itself.
+ChainValue RunChain(recovery::MendRecoveryHandler& mend, core::RecoveryContext& context,
+                    core::RecoveryDecision* decision = nullptr);
 
 }  // namespace mend::campaign
 

@@ -64,8 +64,10 @@ bool SameRecovery(const recovery::OutcomeModel& model, const std::string& a, con
 
 // Whether an analysis answered a failure labelled `label` right: the label itself when it is
 // catalogued, "anomaly" when it is not.
-bool Right(const MoaValue& moa, const std::string& label, bool catalogued) {
-  return catalogued ? IdentifiedName(moa) == label : moa.result == "anomaly";
+// Right: the label identified, or for an uncatalogued state an anomaly reported, by MOA or
+// by the recovery that followed the outcome MOA identified (thesis 5.2.5).
+bool Right(const MoaValue& moa, const std::string& label, bool catalogued, bool reported_later) {
+  return catalogued ? IdentifiedName(moa) == label : moa.result == "anomaly" || reported_later;
 }
 
 }  // namespace
@@ -131,11 +133,21 @@ DiscoveryTables TabulateDiscovery(const std::vector<DiscoveryRecord>& records,
       const std::string identified = IdentifiedName(*r.observation.moa);
       ++t.confusion[label][identified];
       ++t.all_cases;
+      // the chain's recovery of what its MOA identified is the one that follows (the direct
+      // MOA's identification is not carried out)
+      const bool reported_later =
+          r.observation.chain && r.observation.chain->anomaly_after_recovery();
       if (o < 0) {
         ++t.uncatalogued_cases;
-        if (r.observation.moa->result == "anomaly") ++t.anomaly_reported;
+        if (r.observation.moa->result == "anomaly") {
+          ++t.anomaly_reported;
+          ++t.anomaly_reported_by_moa;
+        } else if (reported_later) {
+          ++t.anomaly_reported;
+          ++t.anomaly_reported_by_recovery;
+        }
       }
-      t.all_correct += Right(*r.observation.moa, label, o >= 0);
+      t.all_correct += Right(*r.observation.moa, label, o >= 0, reported_later);
       if (o >= 0) {
         ++t.moa_cases;
         if (identified == label) ++t.moa_correct;
@@ -147,10 +159,14 @@ DiscoveryTables TabulateDiscovery(const std::vector<DiscoveryRecord>& records,
       }
     }
     if (r.observation.chain) {
+      const ChainValue& chain = *r.observation.chain;
       ++t.chain_cases;
-      if (r.observation.chain->moa) {
-        ++t.chain_reached_moa;
-        t.chain_correct += Right(*r.observation.chain->moa, label, o >= 0);
+      if (chain.moa) ++t.chain_reached_moa;
+      if (o >= 0) {
+        t.chain_correct += chain.moa && IdentifiedName(*chain.moa) == label;
+      } else if (chain.reported_anomaly()) {
+        ++t.chain_correct;
+        ++t.chain_anomalies_reported;
       }
     }
     if (o < 0) continue;

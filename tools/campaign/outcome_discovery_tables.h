@@ -87,22 +87,30 @@ struct DiscoveryTables {
     return moa_cases == 0 ? 0.0 : double(moa_same_recovery) / moa_cases;
   }
   // Over every failure of the action where MOA ran, catalogued or not: right when MOA
-  // identified a catalogued label, or answered "anomaly" to an uncatalogued state.
+  // identified a catalogued label, or, for an uncatalogued state, answered "anomaly" or (with
+  // the chain) identified an outcome whose recovery then asked for human aid (thesis 5.2.5:
+  // the recovery of a catalogued case that is not the situation fails).
   int all_cases = 0;
   int all_correct = 0;
   double moa_accuracy_all() const { return all_cases == 0 ? 0.0 : double(all_correct) / all_cases; }
-  // The uncatalogued failures where MOA ran, and those it called an anomaly.
+  // The uncatalogued failures where MOA ran, and those reported as anomalies: by MOA (every
+  // outcome eliminated), or by the recovery that followed the chain's identification.
   int uncatalogued_cases = 0;
   int anomaly_reported = 0;
+  int anomaly_reported_by_moa = 0;
+  int anomaly_reported_by_recovery = 0;
   double anomaly_recall() const {
     return uncatalogued_cases == 0 ? 0.0 : double(anomaly_reported) / uncatalogued_cases;
   }
   // MEND's whole chain (FRA, DECIDER, MOA; `discover --policy mend`), over every failure of
-  // the action it ran on: right when its MOA identified a catalogued label, or reported an
-  // anomaly for an uncatalogued state. A chain that never reached MOA identified nothing.
+  // the action it ran on: right when its MOA identified a catalogued label, or, for an
+  // uncatalogued state, when it reported an anomaly (ChainValue::reported_anomaly: its MOA,
+  // its first decision or the recovery that followed asked for human aid). A chain that
+  // never reached MOA identified no catalogued label.
   int chain_cases = 0;
   int chain_correct = 0;
   int chain_reached_moa = 0;
+  int chain_anomalies_reported = 0;  // the uncatalogued states of chain_correct
   double chain_accuracy() const {
     return chain_cases == 0 ? 0.0 : double(chain_correct) / chain_cases;
   }

@@ -109,13 +109,19 @@ void PrintTotals(const campaign::DiscoveryTables& t, const std::filesystem::path
       "moa_accuracy: %d/%d = %.3f (catalogued outcomes; the right recovery: %d/%d = %.3f)\n",
       t.moa_correct, t.moa_cases, t.moa_accuracy(), t.moa_same_recovery, t.moa_cases,
       t.moa_recovery_accuracy());
-  std::printf("moa_accuracy_all: %d/%d = %.3f (every failure; uncatalogued right as anomaly)\n",
-              t.all_correct, t.all_cases, t.moa_accuracy_all());
-  std::printf("anomaly_recall: %d/%d = %.3f\n", t.anomaly_reported, t.uncatalogued_cases,
-              t.anomaly_recall());
+  std::printf(
+      "moa_accuracy_all: %d/%d = %.3f (every failure; uncatalogued right when reported as an "
+      "anomaly)\n",
+      t.all_correct, t.all_cases, t.moa_accuracy_all());
+  std::printf("anomaly_recall: %d/%d = %.3f (%d by MOA, %d by the recovery that followed)\n",
+              t.anomaly_reported, t.uncatalogued_cases, t.anomaly_recall(),
+              t.anomaly_reported_by_moa, t.anomaly_reported_by_recovery);
   if (t.chain_cases > 0) {
-    std::printf("chain_accuracy: %d/%d = %.3f (FRA, DECIDER, MOA; reached MOA in %d)\n",
-                t.chain_correct, t.chain_cases, t.chain_accuracy(), t.chain_reached_moa);
+    std::printf(
+        "chain_accuracy: %d/%d = %.3f (FRA, DECIDER, MOA; reached MOA in %d; %d uncatalogued "
+        "reported as anomalies)\n",
+        t.chain_correct, t.chain_cases, t.chain_accuracy(), t.chain_reached_moa,
+        t.chain_anomalies_reported);
   }
   std::cout << "wrote " << (dir / "discovery.json").string() << " and "
             << (dir / "summary.md").string() << "\n";

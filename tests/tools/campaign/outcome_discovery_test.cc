@@ -175,6 +175,12 @@ TEST_F(OutcomeDiscoveryTest, ReadingsMoaAndTheChainSeeTheSameFailureState) {
     EXPECT_FALSE(r.observation.chain->explanation.empty());
     ASSERT_TRUE(r.observation.chain->moa.has_value()) << r.observation.chain->why;
     EXPECT_EQ(r.observation.chain->moa->identified, r.observation.moa->identified);
+    // and the trial went on under the chain's decision: LEFT-TOUCH's SEARCH-LEFT, the grasp,
+    // the lift (no later failure asked for aid, and the truth saw the rock lifted)
+    EXPECT_EQ(r.observation.chain->decision, "patched") << r.observation.chain->why;
+    EXPECT_FALSE(r.observation.chain->recovery_asked_for_aid)
+        << ::testing::PrintToString(r.observation.chain->follow_up);
+    EXPECT_TRUE(r.observation.chain->lifted) << "seed " << seed;
   }
 }
 
@@ -315,6 +321,47 @@ TEST(DiscoveryTablesTest, AllFailuresAnomalyRecallAndChainCountUncataloguedState
   EXPECT_EQ(t.chain_cases, 10);
   EXPECT_EQ(t.chain_reached_moa, 8);
   EXPECT_EQ(t.chain_correct, 7);  // 0..5, and the anomaly on 8; X on uncatalogued 9 is wrong
+}
+
+// Thesis 5.2.5's second kind of anomaly: MOA takes the state for a catalogued outcome and the
+// recovery of that outcome fails. An uncatalogued state is reported when MOA eliminates
+// everything, or when the chain's recovery (of an outcome, or of a SIMPLE reason) then asks
+// for human aid; not when it spends the budget or ends without asking.
+TEST(DiscoveryTablesTest, AnUncataloguedStateIsReportedByMoaOrByTheRecoveryThatFollows) {
+  recovery::OutcomeModel model;
+  model.name = "TOY";
+  model.action = "MOVE-HAND-TO-GRASP";
+  model.outcomes = {"X", "Y"};
+  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}}};
+  const campaign::MoaValue x{"identified", "X", {}, ""};
+  std::vector<campaign::DiscoveryRecord> records;
+  auto add = [&](const std::string& label, std::optional<campaign::MoaValue> chain_moa,
+                 const std::string& decision, bool asked_later) {
+    records.push_back(Synthetic(static_cast<int>(records.size()), label, true, true, "X"));
+    campaign::ChainValue chain;
+    chain.moa = chain_moa;
+    chain.decision = decision;
+    chain.recovery_asked_for_aid = asked_later;
+    records.back().observation.chain = chain;
+  };
+  add("uncatalogued", x, "patched", true);                // 0: X's recovery asked for aid
+  add("uncatalogued", std::nullopt, "patched", true);     // 1: SIMPLE, then aid
+  add("uncatalogued", x, "patched", false);               // 2: X's recovery spent the budget
+  add("uncatalogued", std::nullopt, "human_aid", false);  // 3: aid asked for at once
+  add("X", x, "patched", true);                           // 4: right, whatever followed
+  add("Y", x, "patched", true);                           // 5: wrong, whatever followed
+  const campaign::DiscoveryTables t = campaign::TabulateDiscovery(records, model);
+  EXPECT_EQ(t.uncatalogued_cases, 4);
+  // MOA-centred: the direct MOA said X on all four; only 0 was X's recovery asking for aid
+  EXPECT_EQ(t.anomaly_reported_by_moa, 0);
+  EXPECT_EQ(t.anomaly_reported_by_recovery, 1);
+  EXPECT_EQ(t.anomaly_reported, 1);
+  EXPECT_EQ(t.all_cases, 6);
+  EXPECT_EQ(t.all_correct, 2);  // 0 and 4
+  // the chain: 0, 1 and 3 reported, 4 right
+  EXPECT_EQ(t.chain_anomalies_reported, 3);
+  EXPECT_EQ(t.chain_correct, 4);
+  EXPECT_EQ(t.chain_reached_moa, 4);
 }
 
 TEST(DiscoveryTablesTest, UncataloguedKindIsTheFirstClauseWithoutNumbers) {
