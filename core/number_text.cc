@@ -3,14 +3,18 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace mend::core {
 namespace {
 
 // A bound for messages: "0.5", "1e+300", "-inf" written as "..".
+// The shortest of %.15g and %.17g that reads back as `value`: 0.005, not 0.0050000000000000001.
 std::string BoundText(double value) {
   char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.15g", value);
+  if (std::strtod(buffer, nullptr) == value) return buffer;
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
 }

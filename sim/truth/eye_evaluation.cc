@@ -12,6 +12,7 @@
 #include "sim/errors/camera_calibration_error.h"
 #include "sim/errors/random_stream.h"
 #include "sim/errors/rock_placement.h"
+#include "sim/errors/rock_variation.h"
 #include "sim/truth/ground_truth.h"
 #include "sim/units/mujoco_arm.h"
 #include "sim/units/mujoco_eye.h"
@@ -124,6 +125,11 @@ PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int ind
   std::string object = config.rock;
   std::transform(object.begin(), object.end(), object.begin(), ::toupper);
   const uint64_t trial_seed = TrialSeed(config.seed, static_cast<uint64_t>(index));
+  if (config.rock_size) {
+    RockVariation resized;
+    resized.size = config.rock_size;
+    ApplyRockVariation(world, body, resized);
+  }
   world->ResetToHome(0.1);
   RockPose pose =
       SampleVisibleRockPose(*world, body, StreamSeed(trial_seed, RandomStream::kEyePlacement));

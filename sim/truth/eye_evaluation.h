@@ -4,6 +4,7 @@
 #define MEND_SIM_TRUTH_EYE_EVALUATION_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,10 @@ struct EyeEvalConfig {
   double calibration_sigma = 0;   // m; see ScaledCalibrationError
   double approach_height = 0.15;  // m of the grasp point above the located top (APPROACH)
   std::string rock = "rock1";     // body name
-  EyeConfig eye;                  // the EYE (its noise seed is drawn per placement)
-  double distance_bin = 0.1;      // m: width of the bins of LOCATE's error against distance
+  // half extents (m) of the rock's box instead of the scene's (sim/errors/rock_variation.h)
+  std::optional<core::Vec3> rock_size;
+  EyeConfig eye;              // the EYE (its noise seed is drawn per placement)
+  double distance_bin = 0.1;  // m: width of the bins of LOCATE's error against distance
 };
 
 // One placement: the truth, and each estimate's errors (m).

@@ -1,8 +1,14 @@
-// Tests for sim/truth/eye_evaluation.cc's summary: the statistics (nearest-rank median and
-// 95th percentile) and the errors binned by the rock's distance from the head.
+// Tests for sim/truth/eye_evaluation.cc: the summary's statistics (nearest-rank median and
+// 95th percentile), the errors binned by the rock's distance from the head, and a placement
+// of a resized rock scored against its own size.
 #include "sim/truth/eye_evaluation.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "tests/sim/test_scenes.h"
 
 namespace mend::sim {
 namespace {
@@ -43,6 +49,25 @@ TEST(EyeEvaluationTest, ErrorsAreBinnedByDistance) {
   EXPECT_DOUBLE_EQ(summary.by_distance[1].locate.mean_mm, 6);
   EXPECT_DOUBLE_EQ(summary.by_distance[2].locate.p95_mm, 10);
   EXPECT_EQ(summary.locate.count, 4);
+}
+
+// --rock-size: the rock's box takes the given half extents before each placement, and the
+// errors are against them: a 4 cm cube is located 4 cm tall and wide (the scene's rock is
+// 6 x 5 x 6 cm), on several placements.
+TEST(EyeEvaluationTest, AResizedRockIsScoredAgainstItsOwnSize) {
+  World world(testing::MjcfPath("pickup.xml"));
+  EyeEvalConfig config;
+  config.seed = 3;
+  config.rock_size = core::Vec3{0.02, 0.02, 0.02};
+  for (int index = 0; index < 3; ++index) {
+    const PlacementScore score = ScorePlacement(&world, config, index);
+    ASSERT_TRUE(score.located) << score.detail;
+    const int geom = world.model()->body_geomadr[RequireRock(world.model(), "rock1", world.path())];
+    EXPECT_DOUBLE_EQ(world.model()->geom_size[3 * geom + 2], 0.02);
+    EXPECT_LT(std::abs(score.height_error), 0.015) << "placement " << index;
+    EXPECT_LT(std::abs(score.width_error), 0.015) << "placement " << index;
+    EXPECT_LT(score.locate_error, 0.010) << "placement " << index;
+  }
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ struct EyeEvalOptions {
   double image_noise = sim::EyeConfig{}.noise_sigma;
   int antialiasing = sim::EyeConfig{}.render.multisamples;
   std::string fovea = sim::EyeConfig{}.foveate ? "on" : "off";
+  std::vector<double> rock_size;  // empty: the scene's rock
 };
 
 nlohmann::json StatsJson(const sim::ErrorStats& stats);
@@ -97,6 +98,9 @@ sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& option
   config.eye.noise_sigma = options.image_noise;
   config.eye.render.multisamples = options.antialiasing;
   config.eye.foveate = options.fovea == "on";
+  if (options.rock_size.size() == 3) {
+    config.rock_size = core::Vec3{options.rock_size[0], options.rock_size[1], options.rock_size[2]};
+  }
   const sim::EyeEvalSummary summary = campaign::RunEyeCampaign(scene, config, options.jobs);
   std::printf("calibration error sigma %.3f m / %.2f deg per axis:\n", sigma, sigma / 0.01);
   PrintRow("LOCATE position", summary.locate, options.placements);
@@ -127,6 +131,10 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
       "levels, fovea %s, %d worker thread(s)\n",
       options.placements, static_cast<unsigned long long>(options.seed), options.resolution.c_str(),
       options.antialiasing, options.image_noise, options.fovea.c_str(), workers);
+  if (!options.rock_size.empty()) {
+    std::printf("rock: half extents %.3f x %.3f x %.3f m (--rock-size)\n", options.rock_size[0],
+                options.rock_size[1], options.rock_size[2]);
+  }
   const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, 0.0);
   const bool miscalibrated = options.calibration_error > 0;
   const sim::EyeEvalSummary biased =
@@ -153,6 +161,8 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     json["image_noise_sigma"] = options.image_noise;
     json["antialiasing"] = options.antialiasing;
     json["fovea"] = options.fovea == "on";
+    json["rock_half_extents_m"] =
+        options.rock_size.empty() ? nlohmann::json(nullptr) : nlohmann::json(options.rock_size);
     json["zero_calibration_error"] = SweepJson(ideal);
     json["target_locate_met"] = locate_met;
     json["target_lrth_met"] = lrth_met;
@@ -225,6 +235,14 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
                    "time); off: the whole full-size pair")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  command
+      ->add_option("--rock-size", options->rock_size,
+                   "HX,HY,HZ: half extents of the rock's box in metres (e.g. 0.072,0.061,0.025, "
+                   "a flat slab 14 x 12 x 5 cm), instead of the scene's; its mass follows at the "
+                   "same density")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(NumberIn(0.005, 0.2));
   command->callback([=] { *exit_code = RunEyeEval(*global, *options); });
 }
 
