@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The same seed and config give the same bytes whatever --jobs is (issue 12): a discovery and a
+# The same seed and config give the same bytes whatever --jobs is (issue 12): a discovery (with
+# the chain and its follow-up, --policy mend) and a
 # campaign, each with --jobs 1, 2 and 8 (8 workers: four per core on a 2-core machine),
 # compared byte for byte: discovery.json and the snapshots; results.jsonl and summary.json. The
 # start-up lines must name the worker count asked for.
@@ -27,7 +28,7 @@ same() {  # same FILE DIR_A DIR_B
 
 for jobs in 1 2 8; do
   echo "discover --jobs $jobs"
-  "$mend" discover --action move-hand-to-grasp --trials "$discovery_trials" --seed 3 \
+  "$mend" discover --action move-hand-to-grasp --trials "$discovery_trials" --seed 3 --policy mend \
     --jobs "$jobs" --out "$work/discover-$jobs" > "$work/discover-$jobs.log" 2>&1 ||
     { cat "$work/discover-$jobs.log"; echo "FAIL: discover --jobs $jobs"; exit 1; }
   echo "campaign --jobs $jobs"
