@@ -115,6 +115,18 @@ void HideBodies(const mjModel* m, const std::vector<bool>& hidden, mjvScene* sce
   scene->ngeom = kept;
 }
 
+// Moves the geoms of each body by its entry of `offsets`.
+void OffsetBodies(const mjModel* m, const std::vector<std::array<double, 3>>& offsets,
+                  mjvScene* scene) {
+  for (int i = 0; i < scene->ngeom; ++i) {
+    mjvGeom& geom = scene->geoms[i];
+    if (geom.objtype != mjOBJ_GEOM || geom.objid < 0 || geom.objid >= m->ngeom) continue;
+    const int body = m->geom_bodyid[geom.objid];
+    if (body < 0 || body >= static_cast<int>(offsets.size())) continue;
+    for (int k = 0; k < 3; ++k) geom.pos[k] += static_cast<float>(offsets[body][k]);
+  }
+}
+
 // Narrows both of the scene's cameras to `window` of a width x height image: the near-plane
 // rectangle of those pixels, so that the window's viewport shows them at the same scale.
 // mujoco 2.2.2 sets a frustum's left and right from its centre and the viewport's aspect.
@@ -164,6 +176,7 @@ CameraImage CameraRenderer::Render(mjData* data, int camera, int width, int heig
     std::copy_n(saved.xmat.begin(), 9, data->cam_xmat + 9 * camera);
   }
   if (!frame.hidden_bodies.empty()) HideBodies(m, frame.hidden_bodies, &impl_->scene);
+  if (!frame.body_offsets.empty()) OffsetBodies(m, frame.body_offsets, &impl_->scene);
   if (window != full) NarrowFrustum(width, height, window, &impl_->scene);
   mjrRect viewport{0, 0, window.width, window.height};
   // several renderers share a thread's GL context (one per scene): bind this one's buffer

@@ -2,6 +2,7 @@
 #ifndef MEND_RENDER_CAMERA_RENDERER_H_
 #define MEND_RENDER_CAMERA_RENDERER_H_
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -35,6 +36,9 @@ struct FrameOptions {
   // by body id: true for a body whose geoms are left out (a belief render shows only what
   // MEND knows); empty: every body is drawn
   std::vector<bool> hidden_bodies;
+  // by body id: a translation (m, world frame) added to the body's geoms, so that a belief
+  // render draws a body where MEND believes it is (a surveyed station); empty: none
+  std::vector<std::array<double, 3>> body_offsets;
   // when set, only this window of the width x height image is rendered, at the image's
   // pixel scale (an off-axis frustum: the same pixels as the full render's, for a fraction
   // of the cost), and the image returned is the window's size

@@ -63,6 +63,7 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   const std::vector<core::StationDescriptor> stations =
       SurveyStations(SceneStations(world.model()), config.station_survey,
                      StreamSeed(config.seed, RandomStream::kStationSurvey));
+  eye.set_known_stations(stations);  // the belief render draws them where MEND knows them
   core::PlanRequest request{config.plan, config.args, stations, {}, config.prior};
 
   TrialResult result;

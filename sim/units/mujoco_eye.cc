@@ -142,6 +142,22 @@ render::StereoPair MujocoEye::CaptureBelief() {
   return render::CaptureStereo(Renderer(), belief_, belief_, rig_, nullptr, belief_frame_);
 }
 
+void MujocoEye::set_known_stations(const std::vector<core::StationDescriptor>& stations) {
+  const mjModel* m = world_->model();
+  belief_frame_.body_offsets.assign(m->nbody, {0, 0, 0});
+  // the model's places of the same stations: the offset moves each to its surveyed place
+  for (const core::StationDescriptor& modelled : SceneStations(m)) {
+    const int body = mj_name2id(m, mjOBJ_BODY, Lower(modelled.name).c_str());
+    if (body < 0) continue;
+    for (const core::StationDescriptor& known : stations) {
+      if (known.name != modelled.name) continue;
+      for (int k = 0; k < 3; ++k) {
+        belief_frame_.body_offsets[body][k] = known.location[k] - modelled.location[k];
+      }
+    }
+  }
+}
+
 bool MujocoEye::ObjectColour(const std::string& object, render::ColourClass* colour,
                              std::string* why) {
   const mjModel* m = world_->model();

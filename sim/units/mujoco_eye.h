@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/operative/eye_unit.h"
+#include "core/world/descriptors.h"
 #include "render/camera_renderer.h"
 #include "render/hand_locator.h"
 #include "render/object_locator.h"
@@ -89,6 +90,11 @@ class MujocoEye : public core::EyeUnit {
   // station, nor the world body's ground).
   const std::vector<bool>& unknown_bodies() const { return belief_frame_.hidden_bodies; }
 
+  // The stations as MEND knows them (surveyed, e.g. sim/errors/station_survey.h): the belief
+  // render draws each where its descriptor puts it, not where it is. Until this is called,
+  // the model's places (a survey without error).
+  void set_known_stations(const std::vector<core::StationDescriptor>& stations);
+
   void set_calibration_error(const CameraCalibrationError* calibration) {
     calibration_ = calibration;
   }
@@ -110,7 +116,7 @@ class MujocoEye : public core::EyeUnit {
   render::CameraRenderer* renderer_ = nullptr;
   render::CameraRenderer* Renderer();
   mjData* belief_ = nullptr;           // the model posed as the robot believes
-  render::FrameOptions belief_frame_;  // depth, and the unknown bodies hidden
+  render::FrameOptions belief_frame_;  // depth, the unknown bodies hidden, stations surveyed
   uint64_t captures_ = 0;              // observed pairs so far: the noise's draw index
 };
 

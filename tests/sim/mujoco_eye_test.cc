@@ -15,6 +15,7 @@
 #include "render/camera_renderer.h"
 #include "render/stereo_capture.h"
 #include "sim/errors/rock_placement.h"
+#include "sim/physics/scene_stations.h"
 #include "sim/truth/ground_truth.h"
 #include "tests/sim/test_scenes.h"
 
@@ -283,6 +284,27 @@ TEST(MujocoEyeBeliefTest, TheKnownStationsAreInTheBeliefRender) {
   EXPECT_FALSE(eye.unknown_bodies()[station]);
   EXPECT_TRUE(eye.unknown_bodies()[RequireBody(world.model(), "rock1", world.path())]);
   // station1's table top: 20 cm above the ground
+  EXPECT_NEAR(BeliefHeightAt(eye.CaptureBelief(), {0.45, -0.45, 0.2}), 0.2, 0.003);
+}
+
+// The belief render draws a station where MEND's survey puts it, not where it stands: a
+// survey 4 cm high and 3 cm off along x moves the table top seen in the belief with it.
+TEST(MujocoEyeBeliefTest, TheStationsAreDrawnWhereTheSurveyPutsThem) {
+  World world(testing::MjcfPath("collect.xml"));
+  ErrorSources no_errors;
+  MujocoArm arm(&world, &no_errors);
+  MujocoEye eye(&world, &arm);
+  std::vector<core::StationDescriptor> surveyed = SceneStations(world.model());
+  ASSERT_FALSE(surveyed.empty());
+  ASSERT_EQ(surveyed[0].name, "STATION1");
+  surveyed[0].location = surveyed[0].location + core::Vec3{0.03, 0, 0.04};
+  eye.set_known_stations(surveyed);
+  const render::StereoPair belief = eye.CaptureBelief();
+  EXPECT_NEAR(BeliefHeightAt(belief, {0.48, -0.45, 0.24}), 0.24, 0.003);
+  // the true place's top is not drawn at its height any more (the belief's top is higher)
+  EXPECT_GT(BeliefHeightAt(belief, {0.48, -0.45, 0.2}), 0.21);
+  // told the model's places again, the belief draws the top at 20 cm again
+  eye.set_known_stations(SceneStations(world.model()));
   EXPECT_NEAR(BeliefHeightAt(eye.CaptureBelief(), {0.45, -0.45, 0.2}), 0.2, 0.003);
 }
 
