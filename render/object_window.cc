@@ -20,7 +20,7 @@ std::optional<PixelWindow> ObjectWindow(const StereoPair& coarse, const ColourCl
   for (const CameraImage* image : {&coarse.left, &coarse.right}) {
     const std::optional<Blob> blob = LargestBlob(SegmentColour(*image, colour), options.min_pixels);
     if (!blob || blob->touches_border) return std::nullopt;
-    both = both.empty() ? blob->box : (both | blob->box);
+    both |= blob->box;  // the union (of an empty rectangle: the box itself)
   }
   // coarse pixel k covers full pixels [k * sx, (k + 1) * sx)
   const double sx = static_cast<double>(full_width) / coarse.left.width;

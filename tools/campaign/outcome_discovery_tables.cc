@@ -63,9 +63,8 @@ bool SameRecovery(const recovery::OutcomeModel& model, const std::string& a, con
 }
 
 // Whether an analysis answered a failure labelled `label` right: the label itself when it is
-// catalogued, "anomaly" when it is not.
-// Right: the label identified, or for an uncatalogued state an anomaly reported, by MOA or
-// by the recovery that followed the outcome MOA identified (thesis 5.2.5).
+// catalogued; when it is not, an anomaly reported, by MOA ("anomaly") or by the recovery that
+// followed the outcome MOA identified (`reported_later`, thesis 5.2.5).
 bool Right(const MoaValue& moa, const std::string& label, bool catalogued, bool reported_later) {
   return catalogued ? IdentifiedName(moa) == label : moa.result == "anomaly" || reported_later;
 }
