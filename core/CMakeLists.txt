@@ -50,7 +50,6 @@ add_library(mend_core
   exec/activity.cc
   exec/executive.cc
   exec/recovery_handler.cc
-  exec/trace_event.cc
   exec/trace_printer.cc
   trace/execution_trace.cc
   world/world_model.cc

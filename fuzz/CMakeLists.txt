@@ -2,7 +2,7 @@
 #   CC=clang CXX=clang++ cmake -S . -B build-san -G Ninja -DMEND_SANITIZE=ON -DMEND_FUZZ=ON
 #   ninja -C build-san mend_fuzzers && ctest --test-dir build-san -L fuzz
 # ). Each links the parser libraries only (no MuJoCo, OpenCV or GL). The CTest label `fuzz`
-# runs each on its seed corpus (fuzz/corpus/TARGET/, the crashers of issue 12 among them) and
+# runs each on its seed corpus (fuzz/corpus/TARGET/, with every crasher found so far) and
 # then for MEND_FUZZ_SECONDS; a crash, leak, timeout or out-of-memory fails the test.
 set(MEND_FUZZ_SECONDS 30 CACHE STRING "How long the fuzz tests run each target")
 
@@ -11,8 +11,8 @@ set(_mend_fuzzers
   plan_parser_fuzzer:mend_knowledge
   outcome_model_parser_fuzzer:mend_outcome_models
   test_matrix_fuzzer:mend_outcome_models
-  campaign_config_fuzzer:mend_campaign_inputs
-  json_lines_fuzzer:mend_campaign_inputs
+  campaign_config_fuzzer:mend_campaign_config
+  json_lines_fuzzer:mend_campaign_io
 )
 add_custom_target(mend_fuzzers)
 foreach(entry IN LISTS _mend_fuzzers)

@@ -1,4 +1,4 @@
-// libFuzzer target for tools/campaign/campaign_config.cc (TOML through toml++, then
+// libFuzzer target for tools/campaign/config/campaign_config.cc (TOML through toml++, then
 // config_reader.cc, config_schema.cc, servo_reader.cc).
 #include <cstddef>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/diagnostic.h"
-#include "tools/campaign/campaign_config.h"
+#include "tools/campaign/config/campaign_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,11 +1,11 @@
-// libFuzzer target for tools/campaign/json_lines.cc (the --resume and --merge record reader).
+// libFuzzer target for tools/campaign/io/json_lines.cc (the --resume and --merge record reader).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
-#include "tools/campaign/data_dir.h"
-#include "tools/campaign/json_lines.h"
+#include "tools/campaign/io/json_lines.h"
+#include "tools/campaign/io/usage_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -13,7 +13,7 @@ limits=(-rss_limit_mb=2048 -timeout=10 -malloc_limit_mb=2048)
 # (yes in a process substitution: its SIGPIPE is not a failure under pipefail)
 repeat() { head -c $((${#1} * $2)) < <(yes "$1" | tr -d '\n'); }
 
-# the large regression inputs of issue 12, made at test time
+# the large regression inputs (oversized and deeply nested files), made at test time
 case "$name" in
   kb_parser_fuzzer)
     { printf '(ACTION-TYPE X '; repeat '(' 50000; } > "$work/big/nested_50000.kb"

@@ -1,6 +1,6 @@
 #include "recovery/moa_recovery_handler.h"
 
-#include "core/plan/instantiate.h"
+#include "recovery/plan_patcher.h"
 
 namespace mend::recovery {
 namespace {
@@ -52,16 +52,7 @@ PatchPlan OutcomePatch(const OutcomeAnalysis& analysis, const core::Knowledge& k
     return plan;
   }
   plan.steps = analysis.recovery;
-  for (const core::Step& step : plan.steps) {
-    const core::Parsed<std::vector<core::ActionCall>> calls =
-        core::InstantiateStep(knowledge.plans, knowledge.kb, step, {});
-    if (!calls.ok()) {
-      plan.why = "recovery step " + core::CallText(step.name, step.args) +
-                 " cannot be run: " + calls.diagnostics.front().message;
-      return plan;
-    }
-    for (const core::ActionCall& call : *calls.value) plan.actions.push_back(core::ToString(call));
-  }
+  if (!ExpandSteps(knowledge, &plan)) return plan;
   plan.ok = true;
   plan.why = plan.steps.empty() ? "recovery of " + analysis.identified + ": nothing more"
                                 : "recovery of " + analysis.identified;

@@ -106,16 +106,7 @@ PatchPlan PatchFor(const FailureTree& tree, const Explanation& explanation,
     plan.why = patcher.failure();
     return plan;
   }
-  for (const core::Step& step : plan.steps) {
-    const core::Parsed<std::vector<core::ActionCall>> calls =
-        core::InstantiateStep(knowledge.plans, knowledge.kb, step, {});
-    if (!calls.ok()) {
-      plan.why = "recovery step " + core::CallText(step.name, step.args) +
-                 " cannot be run: " + calls.diagnostics.front().message;
-      return plan;
-    }
-    for (const core::ActionCall& call : *calls.value) plan.actions.push_back(core::ToString(call));
-  }
+  if (!ExpandSteps(knowledge, &plan)) return plan;
   if (plan.actions.empty()) {
     plan.why = "the failure reason model gives no steps";
     return plan;
@@ -123,6 +114,20 @@ PatchPlan PatchFor(const FailureTree& tree, const Explanation& explanation,
   plan.ok = true;
   for (const std::string& note : patcher.notes()) plan.why += (plan.why.empty() ? "" : "; ") + note;
   return plan;
+}
+
+bool ExpandSteps(const core::Knowledge& knowledge, PatchPlan* plan) {
+  for (const core::Step& step : plan->steps) {
+    const core::Parsed<std::vector<core::ActionCall>> calls =
+        core::InstantiateStep(knowledge.plans, knowledge.kb, step, {});
+    if (!calls.ok()) {
+      plan->why = "recovery step " + core::CallText(step.name, step.args) +
+                  " cannot be run: " + calls.diagnostics.front().message;
+      return false;
+    }
+    for (const core::ActionCall& call : *calls.value) plan->actions.push_back(core::ToString(call));
+  }
+  return true;
 }
 
 }  // namespace mend::recovery

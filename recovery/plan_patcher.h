@@ -28,6 +28,11 @@ struct PatchPlan {
 PatchPlan PatchFor(const FailureTree& tree, const Explanation& explanation,
                    const core::Knowledge& knowledge);
 
+// Expands `plan->steps` into `plan->actions` (plans instantiated down to their actions), for
+// PLAN-PATCHER's and multiple outcome analysis's patches alike. False, with `plan->why` saying
+// which step cannot be run and why, when a step does not instantiate.
+bool ExpandSteps(const core::Knowledge& knowledge, PatchPlan* plan);
+
 }  // namespace mend::recovery
 
 #endif  // MEND_RECOVERY_PLAN_PATCHER_H_

@@ -83,8 +83,4 @@ core::Vec3 PointFromDisparity(const RectifiedPair& rectified, double u, double v
   return BackProject(rectified.camera, u, v, rectified.camera.fx * rectified.baseline / disparity);
 }
 
-double DisparityAtDepth(const RectifiedPair& rectified, double depth) {
-  return rectified.camera.fx * rectified.baseline / depth;
-}
-
 }  // namespace mend::render

@@ -34,9 +34,6 @@ RectifiedPair Rectify(const StereoPair& pair);
 // `disparity` (left column minus right column, > 0).
 core::Vec3 PointFromDisparity(const RectifiedPair& rectified, double u, double v, double disparity);
 
-// The disparity of a point at `depth` m along the rectified optical axis: f * baseline / depth.
-double DisparityAtDepth(const RectifiedPair& rectified, double depth);
-
 }  // namespace mend::render
 
 #endif  // MEND_RENDER_STEREO_RECTIFIER_H_

@@ -13,9 +13,9 @@
 #include "sim/physics/world.h"
 #include "sim/units/mujoco_arm.h"
 #include "sim/units/mujoco_eye.h"
-#include "tools/campaign/campaign_runner.h"
-#include "tools/campaign/campaign_trial.h"
-#include "tools/campaign/trial_record.h"
+#include "tools/campaign/records/trial_record.h"
+#include "tools/campaign/runner/campaign_runner.h"
+#include "tools/campaign/runner/campaign_trial.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model_parser.h"
-#include "tools/campaign/campaign_runner.h"
+#include "tools/campaign/runner/campaign_runner.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The EYE's time budget (issue 11: a stereo pair plus LOCATE's processing within 25 ms on the
+// The EYE's time budget (a stereo pair plus LOCATE's processing within 25 ms on the
 // project's 2-core machine): one LOCATE as MEND calls it (the belief pose, the coarse pair
 // and the rock's window rendered with anti-aliasing and read back, the image noise,
 // rectification, segmentation, outline matching and the descriptor fit), the same without

@@ -1,4 +1,4 @@
-# failure reason analysis benchmarks (issue 5): building and pruning the scenario trees
+# failure reason analysis benchmarks: building and pruning the scenario trees
 add_executable(recovery_failure_tree_bench failure_tree_bench.cc)
 target_link_libraries(recovery_failure_tree_bench
   PRIVATE mend_recovery mend_core_testing benchmark::benchmark_main)

@@ -24,15 +24,12 @@ class MoveHandToGraspPerpendicular : public ActionRoutines {
   // INTERPRET: up, turn the sliding vector to approach x sliding (times turn_), down at the
   // same place.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
-    const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
-    const FrameDescriptor* failure = world.FindFrame(Arg(call, 1));
-    if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
-    if (failure == nullptr) return {{}, "no frame " + Arg(call, 1)};
-    HandFrame target = failure->frame;
-    target.sliding = HorizontalUnit(
-        static_cast<double>(turn_) * Cross(failure->frame.approach, failure->frame.sliding),
-        {1, 0, 0});
-    return {RaiseOverAndDescend(world, *object, target, tuning()), std::nullopt};
+    return MoveFromFailureFrame(call, world, tuning(), [&](const HandFrame& failure) {
+      HandFrame target = failure;
+      target.sliding = HorizontalUnit(
+          static_cast<double>(turn_) * Cross(failure.approach, failure.sliding), {1, 0, 0});
+      return target;
+    });
   }
 
   // FINISH-UP: no touch: the fingers surround the object across its narrow side; belief takes

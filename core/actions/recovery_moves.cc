@@ -21,6 +21,16 @@ std::vector<Primitive> RaiseOverAndDescend(const WorldModel& world, const Object
   return {Primitive::MoveTo(up), Primitive::MoveTo(over), Primitive::MoveTo(down)};
 }
 
+Interpretation MoveFromFailureFrame(const ActionCall& call, const WorldModel& world,
+                                    const ActionTuning& tuning,
+                                    const std::function<HandFrame(const HandFrame&)>& target) {
+  const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
+  const FrameDescriptor* failure = world.FindFrame(Arg(call, 1));
+  if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
+  if (failure == nullptr) return {{}, "no frame " + Arg(call, 1)};
+  return {RaiseOverAndDescend(world, *object, target(failure->frame), tuning), std::nullopt};
+}
+
 FinishUpResult SettleAroundObject(const ActionCall& call,
                                   const std::vector<PrimitiveReply>& /*replies*/,
                                   const std::string& by, const ActionTuning& tuning,

@@ -4,6 +4,7 @@
 #ifndef MEND_CORE_ACTIONS_RECOVERY_MOVES_H_
 #define MEND_CORE_ACTIONS_RECOVERY_MOVES_H_
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,13 @@ namespace mend::core {
 // height of `object` (GraspFrame) there.
 std::vector<Primitive> RaiseOverAndDescend(const WorldModel& world, const ObjectDescriptor& object,
                                            const HandFrame& target, const ActionTuning& tuning);
+
+// INTERPRET of those actions: the object (argument 0, located) and the frame of the failure
+// (argument 1, FAILURE-HAND-n), then RaiseOverAndDescend to the frame `target` makes of the
+// failure's hand frame. No primitives, and why, when either is unknown.
+Interpretation MoveFromFailureFrame(const ActionCall& call, const WorldModel& world,
+                                    const ActionTuning& tuning,
+                                    const std::function<HandFrame(const HandFrame&)>& target);
 
 // FINISH-UP: a touch after the moves fails WITHIN-GRASP(object); otherwise the object's
 // LOCATION is taken to be where the hand now is (horizontally), provided by `by`.

@@ -20,15 +20,13 @@ class Search : public ActionRoutines {
 
   // INTERPRET: up, over to the point under the touching finger, down to the grasp height.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
-    const ObjectDescriptor* object = world.FindObject(Arg(call, 0));
-    const FrameDescriptor* failure = world.FindFrame(Arg(call, 1));
-    if (object == nullptr || !object->located) return {{}, "no LOCATION of " + Arg(call, 0)};
-    if (failure == nullptr) return {{}, "no frame " + Arg(call, 1)};
-    const Vec3 sliding = HorizontalUnit(failure->frame.sliding, {0, 1, 0});
     const double spread = world.hand().max_separation / 2 + tuning().pad_thickness / 2;
-    HandFrame target = failure->frame;
-    target.position = failure->frame.position + (side_ * spread) * sliding;
-    return {RaiseOverAndDescend(world, *object, target, tuning()), std::nullopt};
+    return MoveFromFailureFrame(call, world, tuning(), [&](const HandFrame& failure) {
+      HandFrame target = failure;
+      target.position =
+          failure.position + (side_ * spread) * HorizontalUnit(failure.sliding, {0, 1, 0});
+      return target;
+    });
   }
 
   // FINISH-UP: no touch: the fingers surround the object, whose LOCATION is now the hand's.

@@ -28,9 +28,4 @@ std::string_view ActivityName(Activity activity) {
   return "IDLE";
 }
 
-bool IsState(Activity activity) {
-  return activity == Activity::kIdle || activity == Activity::kExecute ||
-         activity == Activity::kAcquire;
-}
-
 }  // namespace mend::core

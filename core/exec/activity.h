@@ -25,9 +25,6 @@ enum class Activity {
 // "IDLE", "EXECUTE", "ACQUIRE", "PLAN-INITIATOR", ..., "PLAN-PATCHER", "RECOVERY".
 std::string_view ActivityName(Activity activity);
 
-// True for IDLE, EXECUTE and ACQUIRE.
-bool IsState(Activity activity);
-
 }  // namespace mend::core
 
 #endif  // MEND_CORE_EXEC_ACTIVITY_H_

@@ -5,7 +5,6 @@
 #define MEND_CORE_EXEC_TRACE_EVENT_H_
 
 #include <string>
-#include <string_view>
 
 #include "core/exec/activity.h"
 
@@ -22,10 +21,6 @@ enum class EventKind {
   kFailure,             // a failure recorded on its node
   kPlanFinished,        // the plan was achieved or aborted
 };
-
-// "TRANSITION", "SENT", "RECEIVED", "CHECK", "UNVERIFIED", "INSERTED", "WORLD", "FAILURE",
-// "FINISHED".
-std::string_view EventKindName(EventKind kind);
 
 struct TraceEvent {
   EventKind kind = EventKind::kTransition;

@@ -32,10 +32,6 @@ std::string_view FailureKindName(FailureKind kind) {
   return "operational";
 }
 
-std::string_view ActionTypeName(ActionType type) {
-  return type == ActionType::kEffector ? "EFFECTOR" : "SENSOR";
-}
-
 std::string_view DeciderClassName(DeciderClass decider) {
   return decider == DeciderClass::kSimple ? "SIMPLE" : "COMPLEX";
 }
@@ -79,19 +75,6 @@ std::vector<std::string> KnowledgeBase::ActionNames() const {
   std::vector<std::string> names;
   for (const auto& [name, model] : actions_) names.push_back(name);
   return names;
-}
-
-std::vector<const ActionModel*> KnowledgeBase::ActionsWithResult(std::string_view condition) const {
-  std::vector<const ActionModel*> achievers;
-  for (const auto& [name, model] : actions_) {
-    for (const Proposition& result : model.results) {
-      if (result.name == condition) {
-        achievers.push_back(&model);
-        break;
-      }
-    }
-  }
-  return achievers;
 }
 
 }  // namespace mend::core

@@ -34,8 +34,6 @@ enum class DeciderClass { kSimple, kComplex };
 std::string_view FailureKindRelation(FailureKind kind);
 // "operational", "information", "precondition", "constraint" (thesis 4.2 wording).
 std::string_view FailureKindName(FailureKind kind);
-// "EFFECTOR" or "SENSOR".
-std::string_view ActionTypeName(ActionType type);
 // "SIMPLE" or "COMPLEX".
 std::string_view DeciderClassName(DeciderClass decider);
 
@@ -102,10 +100,6 @@ class KnowledgeBase {
 
   // All action names, sorted.
   std::vector<std::string> ActionNames() const;
-
-  // The actions whose RESULT matches `condition` (the uninstantiated model's result, with the
-  // action's parameters free), e.g. OPEN for OPEN-HAND.
-  std::vector<const ActionModel*> ActionsWithResult(std::string_view condition) const;
 
   // The step references (TO-CORRECT, UNDO-STEPS, REDO-STEPS) that name no action: they must
   // name plans, which only a plan library can confirm (see core/check.h).

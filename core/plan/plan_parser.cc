@@ -223,18 +223,4 @@ Parsed<PlanLibrary> ParsePlans(std::string_view text, const std::string& file) {
   return parsed;
 }
 
-bool LoadPlanFile(const std::string& path, PlanLibrary* plans,
-                  std::vector<Diagnostic>* diagnostics) {
-  Parsed<std::string> text = ReadTextFile(path, kMaxKnowledgeFileBytes);
-  if (!text.ok()) {
-    for (Diagnostic& d : text.diagnostics) diagnostics->push_back(std::move(d));
-    return false;
-  }
-  std::vector<Diagnostic> found;
-  *plans = ParsePlansPartially(*text.value, path, &found);
-  const bool ok = !HasErrors(found);
-  for (Diagnostic& d : found) diagnostics->push_back(std::move(d));
-  return ok;
-}
-
 }  // namespace mend::core

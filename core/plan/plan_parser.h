@@ -20,10 +20,6 @@ Parsed<PlanLibrary> ParsePlans(std::string_view text, const std::string& file);
 PlanLibrary ParsePlansPartially(std::string_view text, const std::string& file,
                                 std::vector<Diagnostic>* diagnostics);
 
-// Reads and parses the plan file at `path` (ParsePlansPartially; false when it has errors).
-bool LoadPlanFile(const std::string& path, PlanLibrary* plans,
-                  std::vector<Diagnostic>* diagnostics);
-
 }  // namespace mend::core
 
 #endif  // MEND_CORE_PLAN_PLAN_PARSER_H_

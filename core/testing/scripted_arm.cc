@@ -92,7 +92,6 @@ ArmFeedback ScriptedArm::MoveTo(const HandFrame& target) {
   ++moves_;
   planned_ = target;
   HandFrame reached = target;
-  reached.position = target.position + servo_bias_;
   Completion completion = Completion::kCompleted;
   std::string detail;
   if (next_move_fault_) {

@@ -32,8 +32,6 @@ class ScriptedArm : public ArmUnit {
   // The next MoveTo ends `offset` from its target and answers `completion` (e.g.
   // TOLERANCE-EXCEEDED with a servo error, SATURATION).
   void FailNextMove(Completion completion, const Vec3& offset = {0, 0, 0});
-  // Every move ends `bias` from its target (a servo bias the ARM does not notice).
-  void SetServoBias(const Vec3& bias) { servo_bias_ = bias; }
   // The next Grasp lets the object slide out (thesis 5.3): the fingers close on nothing.
   void SlipNextGrasp() { slip_next_grasp_ = true; }
   // The next MoveTo that carries an object lets it slip out on the way (too heavy or too
@@ -61,7 +59,6 @@ class ScriptedArm : public ArmUnit {
   double left_touch_ = 0;
   double right_touch_ = 0;
   Vec3 held_offset_{0, 0, 0};  // object centre minus hand position while held
-  Vec3 servo_bias_{0, 0, 0};
   std::optional<std::pair<Completion, Vec3>> next_move_fault_;
   bool slip_next_grasp_ = false;
   bool drop_on_next_carry_ = false;

@@ -11,10 +11,10 @@ namespace {
 // the grasp frame (1).
 constexpr int kGraspDescent = 1;
 
-// The chapter 5 scenarios' injected errors (found by trying them in physics; see the note on
-// issue 6). Head offsets (m), a quarter turn of the hand roll (rad), the shoulder and boom
-// offsets that send the hand about 3 cm lower than planned at the grasp point (and one and a half
-// times that).
+// The chapter 5 scenarios' injected errors, found by trying them in physics (each must set up
+// its outcome on every seed the scenario tests run). Head offsets (m), a quarter turn of the hand
+// roll (rad), the shoulder and boom offsets that send the hand about 3 cm lower than planned at the
+// grasp point (and one and a half times that).
 constexpr double kTouchOffset = 0.06;
 constexpr double kOutsideOffset = 0.10;
 constexpr double kSlideOffset = 0.04;

@@ -17,7 +17,7 @@ enum class RandomStream : uint64_t {
   kScenarioPose = 100,    // a scenario's rock pose variation (sim/episodes/scenarios.cc)
   kScenarioServo = 101,   // a scenario's small background servo errors
   kDiscoveryWorld = 200,  // outcome discovery's world draws
-  kCampaignWorld = 300,   // a campaign trial's world draws (tools/campaign/world_sampler.cc)
+  kCampaignWorld = 300,   // a campaign trial's world draws (tools/campaign/trial/world_sampler.cc)
   kEyePlacement = 400,    // eye-eval's rock placements
   kImageNoise = 500,      // the EYE's pixel noise, one draw per capture (sim/units/mujoco_eye.cc)
 };

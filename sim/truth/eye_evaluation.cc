@@ -183,12 +183,4 @@ EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements, do
   return summary;
 }
 
-EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config) {
-  std::vector<PlacementScore> placements;
-  for (int i = 0; i < config.placements; ++i) {
-    placements.push_back(ScorePlacement(world, config, i));
-  }
-  return SummariseEyeEvaluation(std::move(placements), config.distance_bin);
-}
-
 }  // namespace mend::sim

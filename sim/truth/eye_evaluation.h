@@ -57,21 +57,16 @@ struct EyeEvalSummary {
 };
 
 // Placement `index` of the program in `world` (a scene holding `config.rock`): a fresh home
-// pose, the rock at a random pose drawn from TrialSeed(config.seed, index), LOCATE, APPROACH and
-// LOCATE-RELATIVE-TO-HAND. A pure function of (scene, config, index), whatever `world` did
-// before.
+// pose, the rock at a random reachable pose in view of both cameras drawn from
+// TrialSeed(config.seed, index), a camera calibration error drawn from the seed, LOCATE,
+// APPROACH (the hand above the located rock) and LOCATE-RELATIVE-TO-HAND. A pure function of
+// (scene, config, index), whatever `world` did before.
 PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int index);
 
 // The statistics of `placements` (in placement order), with the errors binned by distance in
 // bins `distance_bin` m wide (at whole multiples of it).
 EyeEvalSummary SummariseEyeEvaluation(std::vector<PlacementScore> placements,
                                       double distance_bin = 0.1);
-
-// Runs the program in `world` (a scene holding `config.rock`): for each placement, a fresh
-// home pose, the rock at a random reachable pose in view of both cameras, a camera
-// calibration error drawn from the seed, LOCATE, APPROACH (the hand above the located rock)
-// and LOCATE-RELATIVE-TO-HAND. The same config gives the same numbers.
-EyeEvalSummary RunEyeEvaluation(World* world, const EyeEvalConfig& config);
 
 // Mean, median and 95th percentile (nearest rank) and maximum of `values` (m), in mm.
 ErrorStats Summarise(const std::vector<double>& values);

@@ -27,7 +27,7 @@ namespace mend::sim {
 // A rock tilted more than this from its pose before the action was knocked over (deg).
 inline constexpr double kKnockedOverDeg = 25;
 // A rock whose centre moved more than this horizontally during MOVE-HAND-TO-GRASP was pushed
-// away (m). The set-ups of sim/outcome_setup.h move it at most 2 mm (PALM-TOUCH).
+// away (m). The set-ups of sim/episodes/outcome_setup.h move it at most 2 mm (PALM-TOUCH).
 inline constexpr double kPushedAway = 0.025;
 // The rock must reach this far beyond the fingertips to be between the fingers; a pad resting
 // within kRestingGap of its top counts as on it (m). Both from outcome discovery: a pad on the

@@ -1,6 +1,6 @@
 // The true outcome of each failure a trial's recovery handles, for scoring only (MEND never
 // sees it): wraps the trial's RecoveryHandler and, as each failure reaches it, labels the
-// world with the outcome labeller (sim/outcome_labeller.h) — MOVE-HAND-TO-GRASP failures by
+// world with the outcome labeller (sim/truth/outcome_labeller.h) — MOVE-HAND-TO-GRASP failures by
 // Fig 5.2, GRASP failures by the SLIDE-OUT cases of Fig 5.9 — then hands over unchanged.
 #ifndef MEND_SIM_TRUTH_OUTCOME_TRUTH_H_
 #define MEND_SIM_TRUTH_OUTCOME_TRUTH_H_

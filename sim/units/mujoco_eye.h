@@ -95,10 +95,6 @@ class MujocoEye : public core::EyeUnit {
   // the model's places (a survey without error).
   void set_known_stations(const std::vector<core::StationDescriptor>& stations);
 
-  void set_calibration_error(const CameraCalibrationError* calibration) {
-    calibration_ = calibration;
-  }
-
  private:
   void UpdateBelief();
   // An observed pair through `rig` (only `window` of it when given), with its noise.

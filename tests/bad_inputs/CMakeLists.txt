@@ -1,4 +1,4 @@
-# The bad-input catalogue (issue 12): one CTest test per line of cases.txt.
+# The bad-input catalogue (tests/README.md): one CTest test per line of cases.txt.
 mend_add_test(bad_inputs_test SOURCES bad_inputs_test.cc)
 target_compile_definitions(bad_inputs_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>"
                            BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// The bad-input catalogue (issue 12): every case of cases.txt runs `mend` on one bad file or
+// The bad-input catalogue (tests/README.md): every case of cases.txt runs `mend` on one bad file or
 // argument set, in a fresh directory, and must be refused at once: exit 2, one line on stderr
 // that matches the case's pattern, no stack trace, and the directory exactly as it was (no file
 // created, an existing results file byte for byte the same).

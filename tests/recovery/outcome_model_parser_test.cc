@@ -298,7 +298,7 @@ TEST(OutcomeModelParserTest, DuplicateModelInOneFile) {
 }
 
 //---------------------------------------------------------------------------------------------
-// Hostile input (issue 12)
+// Hostile input (oversized, deeply nested, malformed)
 
 TEST(OutcomeModelParserTest, DeepNestingIsADiagnosticNotAStackOverflow) {
   // was SIGSEGV in `mend check` and `mend tests-min`

@@ -89,7 +89,7 @@ TEST(TestMatrixTest, EmptyFilesAreReported) {
 }
 
 //---------------------------------------------------------------------------------------------
-// Hostile input (issue 12)
+// Hostile input (oversized, deeply nested, malformed)
 
 TEST(TestMatrixTest, CrOnlyAndByteOrderMarkReadAsLf) {
   for (const std::string& text : {std::string("x,A,B\rT1,1,-1\rT2,0,1\r"),

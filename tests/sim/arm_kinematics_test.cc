@@ -1,4 +1,4 @@
-// Tests for sim/arm_kinematics.cc: IK reaches random reachable frames and rejects others.
+// Tests for sim/units/arm_kinematics.cc: IK reaches random reachable frames and rejects others.
 #include "sim/units/arm_kinematics.h"
 
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// Tests for sim/camera_calibration_error.cc: seeded draws, and a rigid displacement of the
+// Tests for sim/errors/camera_calibration_error.cc: seeded draws, and a rigid displacement of the
 // whole head.
 #include "sim/errors/camera_calibration_error.h"
 

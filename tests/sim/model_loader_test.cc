@@ -1,5 +1,5 @@
-// Tests for sim/model_loader.cc and sim/robot_index.cc: the robot loads, every documented
-// name resolves, and bad input fails with the file, the line and the missing thing.
+// Tests for sim/physics/model_loader.cc and sim/physics/robot_index.cc: the robot loads, every
+// documented name resolves, and bad input fails with the file, the line and the missing thing.
 #include "sim/physics/model_loader.h"
 
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// Tests for sim/mujoco_arm.cc: MOVETO and SEPARATE in physics, and what their feedback says.
+// Tests for sim/units/mujoco_arm.cc: MOVETO and SEPARATE in physics, and what their feedback says.
 #include "sim/units/mujoco_arm.h"
 
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// Tests for sim/mujoco_eye.cc (with render/object_locator.cc and render/hand_locator.cc):
+// Tests for sim/units/mujoco_eye.cc (with render/object_locator.cc and render/hand_locator.cc):
 // LOCATE by stereo from the rendered pair is within the accuracy target whatever the noise
 // draws, a calibration error biases it and LOCATE-RELATIVE-TO-HAND cancels that bias, an
 // object it cannot see is NOT-FOUND, the image noise is a function of (seed, capture) only,

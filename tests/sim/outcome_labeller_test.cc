@@ -1,5 +1,6 @@
-// Tests for sim/outcome_labeller.cc: every outcome case that sim/outcome_setup.cc sets up in
-// physics gets its catalogued name, and a knocked-over or pushed-away rock is uncatalogued.
+// Tests for sim/truth/outcome_labeller.cc: every outcome case that sim/episodes/outcome_setup.cc
+// sets up in physics gets its catalogued name, and a knocked-over or pushed-away rock is
+// uncatalogued.
 #include "sim/truth/outcome_labeller.h"
 
 #include <gtest/gtest.h>

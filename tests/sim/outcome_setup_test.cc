@@ -1,4 +1,4 @@
-// Tests for sim/outcome_setup.cc: every outcome case of MOVE-HAND-TO-GRASP and GRASP
+// Tests for sim/episodes/outcome_setup.cc: every outcome case of MOVE-HAND-TO-GRASP and GRASP
 // SLIDE-OUT really happens in physics, as the contacts show.
 #include "sim/episodes/outcome_setup.h"
 

@@ -1,4 +1,4 @@
-// Tests for sim/rock_variation.cc: the rock properties that make tasks fail.
+// Tests for sim/errors/rock_variation.cc: the rock properties that make tasks fail.
 #include "sim/errors/rock_variation.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Tests for sim/selftest.cc: the scripted pick lifts the rock.
+// Tests for sim/episodes/selftest.cc: the scripted pick lifts the rock.
 #include "sim/episodes/selftest.h"
 
 #include <gtest/gtest.h>

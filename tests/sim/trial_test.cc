@@ -1,5 +1,5 @@
-// Tests for sim/trial.cc and sim/task_score.cc: MEND's executive runs plans in physics with
-// the MuJoCo ARM and EYE, and ground truth agrees with what MEND believes.
+// Tests for sim/episodes/trial.cc and sim/truth/task_score.cc: MEND's executive runs plans in
+// physics with the MuJoCo ARM and EYE, and ground truth agrees with what MEND believes.
 #include "sim/episodes/trial.h"
 
 #include <gmock/gmock.h>

@@ -1,4 +1,5 @@
-// Tests for tools/cli/cmd_check.cc, through the binary: the bad inputs of issue 12.
+// Tests for tools/cli/cmd_check.cc, through the binary: bad knowledge, plan and
+// outcome-model files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>

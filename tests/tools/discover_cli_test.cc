@@ -1,4 +1,5 @@
-// Tests for tools/cmd_discover.cc and tools/discovery_report.cc, through the binary.
+// Tests for tools/cli/cmd_discover.cc and tools/campaign/discovery/discovery_report.cc, through the
+// binary.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>

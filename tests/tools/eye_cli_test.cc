@@ -1,4 +1,4 @@
-// Tests for tools/cmd_eye_eval.cc and tools/cmd_snapshot.cc through the built binary: bad
+// Tests for tools/cli/cmd_eye_eval.cc and tools/cli/cmd_snapshot.cc through the built binary: bad
 // input exits 2 with a message, snapshots cover every case with distinct images, and
 // eye-eval is deterministic.
 #include <gmock/gmock.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The same seed and config give the same bytes whatever --jobs is (issue 12): a discovery (with
+# The same seed and config give the same bytes whatever --jobs is: a discovery (with
 # the chain and its follow-up, --policy mend) and a
 # campaign, each with --jobs 1, 2 and 8 (8 workers: four per core on a 2-core machine),
 # compared byte for byte: discovery.json and the snapshots; results.jsonl and summary.json. The

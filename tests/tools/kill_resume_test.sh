@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Kills a running campaign with SIGKILL at five random moments, resuming it each time, and checks
 # that the final results.jsonl and summary.json equal those of an uninterrupted run, byte for
-# byte (issue 12). The moments are drawn from SEED, so that a failure can be replayed.
+# byte. The moments are drawn from SEED, so that a failure can be replayed.
 #
 #   kill_resume_test.sh MEND CONFIG WORKDIR [SEED]
 set -euo pipefail

@@ -1,4 +1,5 @@
-// Tests for tools/main.cc, tools/cmd_selftest.cc and tools/data_dir.cc, through the binary.
+// Tests for tools/cli/main.cc, tools/cli/cmd_selftest.cc and tools/campaign/io/data_dir.cc, through
+// the binary.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -1,22 +1,20 @@
-// Tests for the chapter 5 scenarios (sim/scenarios.cc moa-*) through the binary: each sets up
-// its outcome in physics; policy mend sends the location error to multiple outcome analysis,
+// Tests for the chapter 5 scenarios (sim/episodes/scenarios.cc moa-*) through the binary: each sets
+// up its outcome in physics; policy mend sends the location error to multiple outcome analysis,
 // which runs the expected tests, identifies the outcome the ground-truth labeller saw, and
-// recovers (tools/recovery_json.cc: identified_outcome, tests_run, true_outcome).
+// recovers (tools/campaign/records/recovery_json.cc: identified_outcome, tests_run, true_outcome).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <array>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/tools/cli_runner.h"
+#include "tests/tools/scenario_cases.h"
 
 namespace mend::tools {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 using testing::RunMend;
@@ -83,44 +81,17 @@ KnownEnding EndingOf(const char* scenario, uint64_t seed) {
   return {scenario, seed, "success", true};
 }
 
-struct Case {
-  Expected expected;
-  uint64_t seed = 1;
-};
-
-void PrintTo(const Case& c, std::ostream* out) {
-  *out << c.expected.scenario << " seed " << c.seed;
-}
-
-std::vector<Case> Cases() {
-  std::vector<Case> cases;
-  for (const Expected& expected : Expectations()) {
-    for (uint64_t seed : kSeeds) cases.push_back({expected, seed});
-  }
-  return cases;
-}
-
-struct CaseName {
-  std::string operator()(const ::testing::TestParamInfo<Case>& info) const {
-    std::string name = info.param.expected.scenario;
-    for (char& c : name) c = c == '-' ? '_' : c;
-    return name + "_seed" + std::to_string(info.param.seed);
-  }
-};
+using Case = testing::ScenarioCase<Expected>;
 
 class MoaScenarioCliTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MoaScenarioCliTest, IdentifiesItsOwnOutcomeAndRecovers) {
   const Expected& expected = GetParam().expected;
   const uint64_t seed = GetParam().seed;
-  const fs::path out = fs::temp_directory_path() / ("mend_" + std::string(expected.scenario) + "_" +
-                                                    std::to_string(seed) + ".json");
-  auto result = RunMend("scenario " + std::string(expected.scenario) + " --seed " +
-                        std::to_string(seed) + " --json " + out.string());
+  const testing::ScenarioRun run = testing::RunScenario(expected.scenario, seed);
+  const testing::CliResult& result = run.cli;
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  std::ifstream in(out);
-  const json record = json::parse(in);
-  fs::remove(out);
+  const json& record = run.record;
   const KnownEnding ending = EndingOf(expected.scenario, seed);
   EXPECT_EQ(record["policy"], "mend");  // the default of the moa-* scenarios
   EXPECT_EQ(record["status"], ending.status) << record["report"];
@@ -152,7 +123,9 @@ TEST_P(MoaScenarioCliTest, IdentifiesItsOwnOutcomeAndRecovers) {
   EXPECT_THAT(result.output, HasSubstr("status: " + std::string(ending.status) + " (policy mend"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Chapter5, MoaScenarioCliTest, ::testing::ValuesIn(Cases()), CaseName());
+INSTANTIATE_TEST_SUITE_P(Chapter5, MoaScenarioCliTest,
+                         ::testing::ValuesIn(testing::ScenarioCases(Expectations(), kSeeds)),
+                         testing::ScenarioCaseName());
 
 TEST(MoaScenarioCliMiscTest, TheTestsPrintWhatTheyEliminated) {
   auto result = RunMend("scenario moa-left-touch");

@@ -1,4 +1,5 @@
-// Tests for tools/cmd_run.cc, tools/trace_json.cc and tools/atomic_file.cc, through the binary.
+// Tests for tools/cli/cmd_run.cc, tools/campaign/records/trace_json.cc and
+// tools/campaign/io/atomic_file.cc, through the binary.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

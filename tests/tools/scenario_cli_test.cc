@@ -1,5 +1,6 @@
-// Tests for tools/cmd_scenario.cc, sim/scenarios.cc and tools/recovery_json.cc: the thesis's
-// five failure-reason scenarios (4.6.1-4.6.5) in physics, through the binary.
+// Tests for tools/cli/cmd_scenario.cc, sim/episodes/scenarios.cc and
+// tools/campaign/records/recovery_json.cc: the thesis's five failure-reason scenarios (4.6.1-4.6.5)
+// in physics, through the binary.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/tools/cli_runner.h"
+#include "tests/tools/scenario_cases.h"
 
 namespace mend::tools {
 namespace {
@@ -70,44 +72,15 @@ std::vector<Expected> Expectations() {
 // background servo and potentiometer errors).
 constexpr std::array<uint64_t, 5> kSeeds = {1, 2, 3, 4, 5};
 
-struct Case {
-  Expected expected;
-  uint64_t seed = 1;
-};
-
-void PrintTo(const Case& c, std::ostream* out) {
-  *out << c.expected.scenario << " seed " << c.seed;
-}
-
-std::vector<Case> Cases() {
-  std::vector<Case> cases;
-  for (const Expected& expected : Expectations()) {
-    for (uint64_t seed : kSeeds) cases.push_back({expected, seed});
-  }
-  return cases;
-}
-
-struct CaseName {
-  std::string operator()(const ::testing::TestParamInfo<Case>& info) const {
-    std::string name = info.param.expected.scenario;
-    for (char& c : name) c = c == '-' ? '_' : c;
-    return name + "_seed" + std::to_string(info.param.seed);
-  }
-};
+using Case = testing::ScenarioCase<Expected>;
 
 class ScenarioCliTest : public ::testing::TestWithParam<Case> {
  protected:
   json Run() {
-    const std::string scenario = GetParam().expected.scenario;
-    const std::string seed = std::to_string(GetParam().seed);
-    const fs::path out =
-        fs::temp_directory_path() / ("mend_scenario_" + scenario + "_" + seed + ".json");
-    auto result = RunMend("scenario " + scenario + " --seed " + seed + " --json " + out.string());
-    EXPECT_EQ(result.exit_code, 0) << result.output;
-    std::ifstream in(out);
-    json record = json::parse(in);
-    fs::remove(out);
-    return record;
+    const testing::ScenarioRun run =
+        testing::RunScenario(GetParam().expected.scenario, GetParam().seed);
+    EXPECT_EQ(run.cli.exit_code, 0) << run.cli.output;
+    return run.record;
   }
 };
 
@@ -126,7 +99,9 @@ TEST_P(ScenarioCliTest, ExplanationPatchAndStatusAreTheThesisOnes) {
   EXPECT_EQ(record["ground_truth"]["success"], std::string(expected.status) == "success");
 }
 
-INSTANTIATE_TEST_SUITE_P(Thesis46, ScenarioCliTest, ::testing::ValuesIn(Cases()), CaseName());
+INSTANTIATE_TEST_SUITE_P(Thesis46, ScenarioCliTest,
+                         ::testing::ValuesIn(testing::ScenarioCases(Expectations(), kSeeds)),
+                         testing::ScenarioCaseName());
 
 TEST(ScenarioCliMiscTest, TheInformationScenarioBumpsWithBothTriggers) {
   auto result = RunMend("scenario information");

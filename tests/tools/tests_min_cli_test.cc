@@ -1,4 +1,4 @@
-// Tests for tools/cmd_tests_min.cc, through the binary.
+// Tests for tools/cli/cmd_tests_min.cc, through the binary.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "tools/campaign/campaign_runner.h"
+#include "tools/campaign/runner/campaign_runner.h"
 
 namespace mend::tools {
 

@@ -10,9 +10,9 @@
 #include "sim/physics/scene_stations.h"
 #include "sim/physics/world.h"
 #include "sim/truth/task_score.h"
-#include "tools/campaign/data_dir.h"
-#include "tools/campaign/policy_run.h"
-#include "tools/campaign/world_sampler.h"
+#include "tools/campaign/io/data_dir.h"
+#include "tools/campaign/trial/outcome_models.h"
+#include "tools/campaign/trial/world_sampler.h"
 
 namespace mend::tools {
 

@@ -10,7 +10,7 @@
 
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model.h"
-#include "tools/campaign/campaign_config.h"
+#include "tools/campaign/config/campaign_config.h"
 
 namespace mend::tools {
 

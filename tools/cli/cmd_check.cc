@@ -11,7 +11,7 @@
 #include "core/knowledge_loader.h"
 #include "core/text_file.h"
 #include "recovery/outcome_model_parser.h"
-#include "tools/campaign/data_dir.h"
+#include "tools/campaign/io/data_dir.h"
 #include "tools/cli/global_options.h"
 
 namespace mend::tools {

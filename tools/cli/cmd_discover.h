@@ -1,7 +1,7 @@
 // `mend discover --action move-hand-to-grasp --trials N [--seed S] [--jobs J] --out DIR`:
-// outcome discovery (sim/outcome_discovery.h): the action run N times under sampled errors,
-// the outcome model scored against physics; writes DIR/discovery.json, DIR/summary.md and
-// DIR/snapshots/*.png.
+// outcome discovery (tools/campaign/discovery/outcome_discovery.h): the action run N times under
+// sampled errors, the outcome model scored against physics; writes DIR/discovery.json,
+// DIR/summary.md and DIR/snapshots/*.png.
 #ifndef MEND_TOOLS_CLI_CMD_DISCOVER_H_
 #define MEND_TOOLS_CLI_CMD_DISCOVER_H_
 

@@ -7,10 +7,10 @@
 
 #include "sim/physics/robot_index.h"
 #include "sim/truth/eye_evaluation.h"
-#include "tools/campaign/atomic_file.h"
-#include "tools/campaign/data_dir.h"
-#include "tools/campaign/eye_campaign.h"
-#include "tools/campaign/indexed_runner.h"
+#include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/data_dir.h"
+#include "tools/campaign/runner/eye_evaluation_runner.h"
+#include "tools/campaign/runner/indexed_runner.h"
 #include "tools/cli/global_options.h"
 #include "tools/cli/option_checks.h"
 
@@ -101,7 +101,7 @@ sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& option
   if (options.rock_size.size() == 3) {
     config.rock_size = core::Vec3{options.rock_size[0], options.rock_size[1], options.rock_size[2]};
   }
-  const sim::EyeEvalSummary summary = campaign::RunEyeCampaign(scene, config, options.jobs);
+  const sim::EyeEvalSummary summary = campaign::RunEyeEvaluation(scene, config, options.jobs);
   std::printf("calibration error sigma %.3f m / %.2f deg per axis:\n", sigma, sigma / 0.01);
   PrintRow("LOCATE position", summary.locate, options.placements);
   PrintRow("LOCATE-RELATIVE-TO-HAND", summary.lrth, options.placements);

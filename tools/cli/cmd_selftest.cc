@@ -6,7 +6,7 @@
 
 #include "sim/episodes/selftest.h"
 #include "sim/physics/robot_index.h"
-#include "tools/campaign/data_dir.h"
+#include "tools/campaign/io/data_dir.h"
 #include "tools/cli/global_options.h"
 #include "tools/cli/option_checks.h"
 

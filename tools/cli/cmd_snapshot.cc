@@ -11,9 +11,9 @@
 #include "render/stereo_capture.h"
 #include "sim/episodes/outcome_setup.h"
 #include "sim/physics/robot_index.h"
-#include "tools/campaign/atomic_file.h"
-#include "tools/campaign/data_dir.h"
-#include "tools/campaign/outcome_pictures.h"
+#include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/data_dir.h"
+#include "tools/campaign/pictures/outcome_pictures.h"
 #include "tools/cli/global_options.h"
 
 namespace mend::tools {

@@ -16,8 +16,8 @@
 #include "recovery/test_matrix.h"
 #include "recovery/test_policy.h"
 #include "recovery/test_selection.h"
-#include "tools/campaign/atomic_file.h"
-#include "tools/campaign/data_dir.h"
+#include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/usage_error.h"
 #include "tools/cli/global_options.h"
 #include "tools/cli/option_checks.h"
 

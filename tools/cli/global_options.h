@@ -13,7 +13,7 @@ inline constexpr int kExitBadInput = 2;     // bad command line, file or model
 inline constexpr int kExitNotAchieved = 3;  // ran, but the task was not achieved / aborted
 
 struct GlobalOptions {
-  std::string data_dir;  // --data-dir; empty: search (tools/data_dir.h)
+  std::string data_dir;  // --data-dir; empty: search (tools/campaign/io/data_dir.h)
 };
 
 }  // namespace mend::tools

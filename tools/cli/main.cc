@@ -9,7 +9,7 @@
 #include "render/image_io.h"
 #include "sim/physics/model_loader.h"
 #include "sim/physics/mujoco_errors.h"
-#include "tools/campaign/data_dir.h"
+#include "tools/campaign/io/usage_error.h"
 #include "tools/cli/cmd_campaign.h"
 #include "tools/cli/cmd_check.h"
 #include "tools/cli/cmd_discover.h"

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/number_text.h"
-#include "tools/campaign/indexed_runner.h"
+#include "tools/campaign/runner/indexed_runner.h"
 
 namespace mend::tools {
 namespace {

@@ -1,7 +1,7 @@
 #include "tools/cli/policy_run_text.h"
 
-#include "tools/campaign/data_dir.h"
-#include "tools/campaign/failure_tree_files.h"
+#include "tools/campaign/io/usage_error.h"
+#include "tools/campaign/pictures/failure_tree_files.h"
 #include "tools/cli/recovery_text.h"
 #include "tools/cli/trace_text.h"
 

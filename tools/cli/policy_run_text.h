@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/campaign/policy_run.h"
+#include "tools/campaign/trial/policy_run.h"
 
 namespace mend::tools {
 

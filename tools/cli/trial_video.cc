@@ -7,7 +7,7 @@
 
 #include "render/gl_context.h"
 #include "render/image_io.h"
-#include "tools/campaign/data_dir.h"
+#include "tools/campaign/io/usage_error.h"
 
 namespace mend::tools {
 

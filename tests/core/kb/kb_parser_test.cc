@@ -203,7 +203,8 @@ TEST(KbParserTest, MissingFileIsADiagnostic) {
 }
 
 //---------------------------------------------------------------------------------------------
-// Hostile input (issue 12): each class of defect, with its message and line
+// Hostile input (oversized, deeply nested, malformed): each class of defect, with its message and
+// line
 
 constexpr char kSeverity[] =
     "(ACTION-TYPE LOCATE (rock) SENSOR)\n"

@@ -132,7 +132,7 @@ TEST(PlanParserTest, ErrorsInOnePlanDoNotHideTheNextPlansErrors) {
 }
 
 //---------------------------------------------------------------------------------------------
-// Hostile input (issue 12)
+// Hostile input (oversized, deeply nested, malformed)
 
 TEST(PlanParserTest, CrOnlyCrlfAndByteOrderMarkReadAsLfFiles) {
   const std::string lf = "# pick it up\nP = (rock) BEGIN\n  OPEN; GRASP(rock)\nEND\n";

@@ -1,0 +1,1 @@
+mend_add_test(tools_json_lines_test SOURCES json_lines_test.cc LIBS mend_campaign_io)

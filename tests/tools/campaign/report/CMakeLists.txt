@@ -1,0 +1,2 @@
+mend_add_test(tools_report_test SOURCES report_test.cc LIBS mend_campaign_report)
+mend_add_test(tools_svg_chart_test SOURCES svg_chart_test.cc LIBS mend_campaign_report)

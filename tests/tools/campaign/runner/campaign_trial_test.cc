@@ -1,0 +1,98 @@
+// Tests for tools/campaign/runner/campaign_trial.cc: a trial whose physics diverges is a sim_error
+// record carrying MuJoCo's warning, a trial past its simulated-time limit is a timeout record,
+// and neither throws; the smoke campaign's trials 0 and 1, under two policies.
+#include "tools/campaign/runner/campaign_trial.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include "core/knowledge_loader.h"
+#include "recovery/outcome_model_parser.h"
+#include "sim/physics/world.h"
+
+namespace mend::campaign {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const std::string kData = MEND_TEST_DATA_DIR;
+
+struct Shipped {
+  core::Knowledge knowledge;
+  recovery::OutcomeModels models;
+  CampaignConfig smoke;
+};
+
+const Shipped& Load() {
+  static const Shipped* shipped = [] {
+    auto knowledge = core::LoadDefaultKnowledge(kData);
+    EXPECT_TRUE(knowledge.ok());
+    auto models = recovery::LoadOutcomeModelFiles(recovery::DefaultOutcomeModelFiles(kData),
+                                                  *knowledge.value);
+    std::vector<ConfigError> errors;
+    auto smoke = LoadCampaignConfig(kData + "/bench/campaigns/smoke.toml", &errors);
+    EXPECT_TRUE(smoke.has_value());
+    return new Shipped{std::move(*knowledge.value), std::move(*models.value), *smoke};
+  }();
+  return *shipped;
+}
+
+class CampaignTrialFaultTest : public ::testing::TestWithParam<std::tuple<int, std::string>> {};
+
+TEST_P(CampaignTrialFaultTest, DivergedPhysicsIsASimErrorWithMujocosWarning) {
+  const auto& [trial, policy] = GetParam();
+  const Shipped& shipped = Load();
+  // an absurd injected error: a joint velocity of 1e30 rad/s after 2 s of simulated time
+  bool injected = false;
+  const sim::StepHook diverge = [&](sim::World& world) {
+    if (!injected && world.data()->time > 2.0) {
+      world.data()->qvel[0] = 1e30;
+      injected = true;
+    }
+  };
+  const CampaignTrial out = RunCampaignTrial(shipped.smoke, trial, policy, kData, shipped.knowledge,
+                                             &shipped.models, {}, diverge);
+  ASSERT_TRUE(injected);
+  EXPECT_EQ(out.record["status"], "sim_error");
+  EXPECT_EQ(out.record["success"], false);
+  EXPECT_THAT(out.record["error"].get<std::string>(), HasSubstr("simulation became unstable"));
+  // MuJoCo's own text: "Nan, Inf or huge value in QVEL at DOF 0. The simulation is unstable."
+  EXPECT_THAT(out.record["error"].get<std::string>(), HasSubstr("MuJoCo: Nan, Inf or huge value"));
+}
+
+TEST_P(CampaignTrialFaultTest, ATrialPastItsSimulatedTimeLimitIsATimeout) {
+  const auto& [trial, policy] = GetParam();
+  const Shipped& shipped = Load();
+  CampaignConfig config = shipped.smoke;
+  config.trial_sim_limit_s = 1.5;
+  const CampaignTrial out =
+      RunCampaignTrial(config, trial, policy, kData, shipped.knowledge, &shipped.models);
+  EXPECT_EQ(out.record["status"], "timeout");
+  EXPECT_EQ(out.record["success"], false);
+  EXPECT_THAT(out.record["error"].get<std::string>(),
+              StartsWith("timeout: the trial passed its simulated-time limit of 1.5 s"));
+  // stopped within a step or two of the limit, plus the half second of settling that fails
+  EXPECT_LT(out.record["sim_time_s"].get<double>(), 1.6);
+}
+
+TEST_P(CampaignTrialFaultTest, ATrialPastItsWallTimeLimitIsATimeout) {
+  const auto& [trial, policy] = GetParam();
+  const Shipped& shipped = Load();
+  CampaignConfig config = shipped.smoke;
+  config.trial_wall_limit_s = 1e-3;
+  const CampaignTrial out =
+      RunCampaignTrial(config, trial, policy, kData, shipped.knowledge, &shipped.models);
+  EXPECT_EQ(out.record["status"], "timeout");
+  EXPECT_THAT(out.record["error"].get<std::string>(),
+              StartsWith("timeout: the trial passed its wall-time limit"));
+}
+
+INSTANTIATE_TEST_SUITE_P(SmokeTrials, CampaignTrialFaultTest,
+                         ::testing::Combine(::testing::Values(0, 1),
+                                            ::testing::Values(std::string("none"),
+                                                              std::string("mend"))));
+
+}  // namespace
+}  // namespace mend::campaign

@@ -1,0 +1,1 @@
+mend_add_test(tools_statistics_test SOURCES statistics_test.cc LIBS mend_campaign_summary)

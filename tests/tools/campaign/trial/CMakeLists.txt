@@ -1,0 +1,1 @@
+mend_add_test(tools_world_sampler_test SOURCES world_sampler_test.cc LIBS mend_campaign_trial)

@@ -1,0 +1,141 @@
+#include "tools/campaign/runner/campaign_finish.h"
+
+#include <filesystem>
+#include <map>
+
+#include "render/image_io.h"
+#include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/usage_error.h"
+#include "tools/campaign/pictures/failure_tree_files.h"
+#include "tools/campaign/pictures/outcome_pictures.h"
+#include "tools/campaign/records/true_causes.h"
+#include "tools/campaign/report/report.h"
+#include "tools/campaign/runner/campaign_files.h"
+#include "tools/campaign/runner/campaign_trial.h"
+#include "tools/campaign/runner/indexed_runner.h"
+#include "tools/campaign/runner/provenance.h"
+#include "tools/campaign/summary/campaign_summary.h"
+
+namespace mend::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// What to replay: the first record (in file order) showing each explanation kind or true
+// outcome, and the failure node it shows it at.
+struct Replay {
+  std::string name;   // the kind or the outcome
+  bool tree = false;  // a failure tree (else a snapshot)
+  int trial = 0;
+  std::string policy;
+  int node = -1;
+};
+
+std::vector<Replay> FirstOfEach(const std::vector<json>& records) {
+  std::map<std::string, Replay> trees, snapshots;
+  for (const json& r : records) {
+    for (const json& f : r["failures"]) {
+      const Replay base{"", false, r["trial"].get<int>(), r["policy"].get<std::string>(),
+                        f["node"].get<int>()};
+      if (f["explanation"].is_object()) {
+        const std::string kind = f["explanation"]["kind"];
+        if (!trees.count(kind))
+          trees[kind] = base, trees[kind].name = kind, trees[kind].tree = true;
+      }
+      if (f["true_outcome"].is_string()) {
+        const std::string outcome = f["true_outcome"];
+        if (!snapshots.count(outcome)) snapshots[outcome] = base, snapshots[outcome].name = outcome;
+      }
+    }
+  }
+  std::vector<Replay> all;
+  for (auto& [k, r] : trees) all.push_back(r);
+  for (auto& [k, r] : snapshots) all.push_back(r);
+  return all;
+}
+
+// Renders the pictures when the replayed trial's failure at `node` is recorded.
+class SnapshotAtFailure : public core::ExecutiveObserver {
+ public:
+  explicit SnapshotAtFailure(int node) : node_(node) {}
+  void SetWorld(sim::World* world) { world_ = world; }
+  void OnEvent(const core::TraceEvent& event) override {
+    if (event.kind != core::EventKind::kFailure || event.node != node_ || taken_ || !world_) return;
+    OutcomeCamera camera(*world_);
+    pictures_ = camera.Take(world_);
+    taken_ = true;
+  }
+  bool taken() const { return taken_; }
+  const OutcomePictures& pictures() const { return pictures_; }
+
+ private:
+  int node_;
+  sim::World* world_ = nullptr;
+  bool taken_ = false;
+  OutcomePictures pictures_;
+};
+
+void WriteTree(const PolicyRun& run, const Replay& replay, const std::string& dir) {
+  for (const recovery::RecoveryEpisode& episode : run.episodes) {
+    if (!episode.chosen || CauseKey(*episode.chosen) != replay.name) continue;
+    WriteFailureTreeFiles(episode.tree, &*episode.chosen, dir + "/trees/" + replay.name + ".dot");
+    return;
+  }
+}
+
+void RunReplays(const CampaignConfig& config, const FinishOptions& options,
+                const core::Knowledge& knowledge, const recovery::OutcomeModels* models,
+                const std::vector<Replay>& replays) {
+  json index = json::array();
+  std::vector<json> entries(replays.size());
+  RunIndexed(
+      static_cast<int>(replays.size()), ClampJobs(options.jobs, int(replays.size())), [&](int i) {
+        const Replay& replay = replays[i];
+        SnapshotAtFailure snapshot(replay.node);
+        std::vector<core::ExecutiveObserver*> observers;
+        if (!replay.tree) observers.push_back(&snapshot);
+        const sim::StepHook hook = [&](sim::World& world) { snapshot.SetWorld(&world); };
+        CampaignTrial trial =
+            RunCampaignTrial(config, replay.trial, replay.policy, options.data_dir, knowledge,
+                             models, observers, replay.tree ? sim::StepHook() : hook);
+        if (!trial.run) return;
+        if (replay.tree) {
+          WriteTree(*trial.run, replay, options.dir);
+        } else if (snapshot.taken()) {
+          const std::string base = options.dir + "/snapshots/" + replay.name;
+          render::WritePngAtomic(base + "-overview.png", snapshot.pictures().overview);
+          render::WritePngAtomic(base + "-closeup.png", snapshot.pictures().closeup);
+          entries[i] = {
+              {"outcome", replay.name}, {"trial", replay.trial}, {"policy", replay.policy}};
+        }
+      });
+  for (json& entry : entries) {
+    if (!entry.is_null()) index.push_back(std::move(entry));
+  }
+  WriteFileAtomically(options.dir + "/snapshots/index.json", index.dump(2) + "\n");
+}
+
+}  // namespace
+
+json FinishCampaign(const CampaignConfig& config, const FinishOptions& options,
+                    const core::Knowledge& knowledge, const recovery::OutcomeModels* models) {
+  const std::vector<json> records = ReadJsonLines(options.dir + "/results.jsonl", false);
+  json summary = Summarise(config, records);
+  const json provenance = ReadProvenance(options.dir);
+  if (provenance.is_object()) summary["provenance"] = provenance;
+  WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
+  std::error_code ec;
+  fs::remove_all(options.dir + "/trees", ec);
+  fs::remove_all(options.dir + "/snapshots", ec);
+  if (options.pictures) {
+    fs::create_directories(options.dir + "/trees");
+    fs::create_directories(options.dir + "/snapshots");
+    RunReplays(config, options, knowledge, models, FirstOfEach(records));
+  }
+  std::string error;
+  if (!WriteReport(options.dir, &error)) throw UsageError(error);
+  return summary;
+}
+
+}  // namespace mend::campaign
