@@ -4,6 +4,7 @@
 # the set-ups built on it (scenarios, outcome cases, the self-test). Knows no recovery policy.
 add_library(mend_sim
   physics/contacts.cc
+  physics/data_pool.cc
   physics/joint_trajectory.cc
   physics/model_loader.cc
   physics/mujoco_errors.cc

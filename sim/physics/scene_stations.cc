@@ -6,12 +6,15 @@
 #include <cctype>
 #include <string>
 
+#include "sim/physics/data_pool.h"
+
 namespace mend::sim {
 
 std::vector<core::StationDescriptor> SceneStations(const mjModel* model) {
   std::vector<core::StationDescriptor> stations;
   // site positions in the world: the model's body_pos chain, computed on a scratch mjData
-  mjData* data = mj_makeData(model);
+  const PooledData scratch = MakePooledData(model);
+  mjData* data = scratch.get();
   mj_kinematics(model, data);
   for (int body = 1; body < model->nbody; ++body) {
     std::string name =
@@ -28,7 +31,6 @@ std::vector<core::StationDescriptor> SceneStations(const mjModel* model) {
     station.tolerance_limit = model->site_size[3 * site];
     stations.push_back(station);
   }
-  mj_deleteData(data);
   return stations;
 }
 

@@ -8,18 +8,17 @@
 
 namespace mend::sim {
 
-World::World(const std::string& scene_path) : path_(scene_path), model_(LoadModel(scene_path)) {
+World::World(const std::string& scene_path, double settle_s)
+    : path_(scene_path), model_(LoadModel(scene_path)) {
   index_ = ResolveRobotIndex(model_.get(), path_);
-  data_ = mj_makeData(model_.get());
-  ResetToHome();
+  data_ = MakePooledData(model_.get());
+  ResetToHome(settle_s);
 }
 
-World::~World() {
-  mj_deleteData(data_);
-}
+World::~World() = default;
 
 void World::ResetToHome(double settle_s) {
-  mj_resetData(model_.get(), data_);
+  mj_resetData(model_.get(), data());
   fault_ = stop_;
   const std::array<double, kServoCount> offsets = set_points_.pot_offset;
   set_points_ = ServoSetPoints{};
@@ -29,7 +28,7 @@ void World::ResetToHome(double settle_s) {
     data_->qpos[index_.qpos[i]] = q;
     set_points_.position[i] = q + offsets[i];
   }
-  mj_forward(model_.get(), data_);
+  mj_forward(model_.get(), data());
   StepFor(settle_s);
 }
 
@@ -51,8 +50,8 @@ bool World::Step() {
                          data_->warning[mjWARN_BADQPOS].number +
                          data_->warning[mjWARN_BADQVEL].number;
   try {
-    ApplyServo(model_.get(), index_, set_points_, data_);
-    mj_step(model_.get(), data_);
+    ApplyServo(model_.get(), index_, set_points_, data());
+    mj_step(model_.get(), data());
   } catch (const MujocoError& e) {
     fault_ = e.what();
     return false;
@@ -77,7 +76,7 @@ bool World::Step() {
 }
 
 void World::Forward() {
-  mj_forward(model_.get(), data_);
+  mj_forward(model_.get(), data());
 }
 
 bool World::StepFor(double seconds) {

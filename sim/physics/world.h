@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/physics/data_pool.h"
 #include "sim/physics/model_loader.h"
 #include "sim/physics/robot_index.h"
 #include "sim/physics/servo.h"
@@ -17,11 +18,14 @@ typedef struct mjData_ mjData;
 namespace mend::sim {
 
 // Owns mjModel and mjData. The model is read-only after loading; everything that changes
-// lives in mjData and the servo set points. Not thread-safe: one World per worker.
+// lives in mjData and the servo set points. Not thread-safe: one World per worker. Its mjData
+// comes from the thread's pool (sim/physics/data_pool.h) and goes back to it.
 class World {
  public:
-  // Loads `scene_path` and resolves the documented names. Throws ModelError.
-  explicit World(const std::string& scene_path);
+  // Loads `scene_path`, resolves the documented names and puts the robot home, letting the
+  // scene settle for `settle_s` (ResetToHome). Throws ModelError. A caller that changes the
+  // model and resets again before any step passes 0: the state is the same, without the steps.
+  explicit World(const std::string& scene_path, double settle_s = kHomeSettleSeconds);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -30,8 +34,8 @@ class World {
   // For set-ups that change the world itself (a camera's true pose, a rock's friction);
   // never for MEND's belief.
   mjModel* mutable_model() { return model_.get(); }
-  mjData* data() { return data_; }
-  const mjData* data() const { return data_; }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
   const RobotIndex& index() const { return index_; }
   const std::string& path() const { return path_; }
   ServoSetPoints& set_points() { return set_points_; }
@@ -43,7 +47,10 @@ class World {
   // Puts the robot in its home pose (custom numeric home_pose), everything else in the
   // model's initial state, and lets the scene settle for `settle_s` seconds. The
   // potentiometer offsets stay.
-  void ResetToHome(double settle_s = 0.3);
+  void ResetToHome(double settle_s = kHomeSettleSeconds);
+
+  // How long ResetToHome lets the scene settle by default (s).
+  static constexpr double kHomeSettleSeconds = 0.3;
 
   // One physics step with the servos applied. False once the simulation has become invalid
   // (MuJoCo reset it after a bad acceleration, or a MuJoCo error): see fault().
@@ -70,7 +77,7 @@ class World {
  private:
   std::string path_;
   ModelPtr model_;
-  mjData* data_ = nullptr;
+  PooledData data_;
   RobotIndex index_;
   ServoSetPoints set_points_;
   std::string fault_;

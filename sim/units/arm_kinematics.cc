@@ -48,25 +48,21 @@ double OrientationDistance(const core::HandFrame& a, const core::HandFrame& b) {
 }
 
 ArmKinematics::ArmKinematics(const mjModel* model, const RobotIndex& index)
-    : model_(model), index_(index), data_(mj_makeData(model)) {
+    : model_(model), index_(index), data_(MakePooledData(model)) {
   for (int i = 0; i < kServoCount; ++i) {
     if (i >= kArm) data_->qpos[index_.qpos[i]] = 0;
   }
 }
 
-ArmKinematics::~ArmKinematics() {
-  mj_deleteData(data_);
-}
-
 void ArmKinematics::SetJoints(const ArmJoints& q) {
   for (int i = 0; i < kArm; ++i) data_->qpos[index_.qpos[i]] = q[i];
-  mj_kinematics(model_, data_);
-  mj_comPos(model_, data_);
+  mj_kinematics(model_, data_.get());
+  mj_comPos(model_, data_.get());
 }
 
 core::HandFrame ArmKinematics::Forward(const ArmJoints& q) {
   SetJoints(q);
-  return SiteFrame(data_, index_.grasp_site);
+  return SiteFrame(data_.get(), index_.grasp_site);
 }
 
 IkResult ArmKinematics::Solve(const core::HandFrame& target, ArmJoints q,
@@ -86,7 +82,7 @@ IkResult ArmKinematics::Solve(const core::HandFrame& target, ArmJoints q,
       result.reached = true;
       return result;
     }
-    mj_jacSite(model_, data_, jacp.data(), jacr.data(), index_.grasp_site);
+    mj_jacSite(model_, data_.get(), jacp.data(), jacr.data(), index_.grasp_site);
     Eigen::Matrix<double, 6, kArm> jacobian;
     for (int j = 0; j < kArm; ++j) {
       int dof = index_.dof[j];

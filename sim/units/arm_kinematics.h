@@ -6,12 +6,8 @@
 #include <string>
 
 #include "core/operative/hand_frame.h"
+#include "sim/physics/data_pool.h"
 #include "sim/physics/robot_index.h"
-
-struct mjModel_;
-typedef struct mjModel_ mjModel;
-struct mjData_;
-typedef struct mjData_ mjData;
 
 namespace mend::sim {
 
@@ -32,11 +28,11 @@ struct IkOptions {
   int max_iterations = 300;
 };
 
-// Owns a scratch mjData; the model it is given must outlive it. One per thread.
+// Owns a scratch mjData (from the thread's pool); the model it is given must outlive it. One
+// per thread.
 class ArmKinematics {
  public:
   ArmKinematics(const mjModel* model, const RobotIndex& index);
-  ~ArmKinematics();
   ArmKinematics(const ArmKinematics&) = delete;
   ArmKinematics& operator=(const ArmKinematics&) = delete;
 
@@ -55,7 +51,7 @@ class ArmKinematics {
 
   const mjModel* model_;
   RobotIndex index_;
-  mjData* data_;
+  PooledData data_;
 };
 
 // Position and orientation distance between two hand frames (m, rad).

@@ -80,7 +80,7 @@ MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError*
   rig_.width = config.width;
   rig_.height = config.height;
   renderer_ = ThreadRenderer(world, config.render);
-  belief_ = mj_makeData(world->model());
+  belief_ = MakePooledData(world->model());
   belief_frame_.hidden_bodies = UnknownBodies(world->model(), world->index());
 }
 
@@ -90,25 +90,33 @@ render::CameraRenderer* MujocoEye::Renderer() {
   return renderer_;
 }
 
-MujocoEye::~MujocoEye() {
-  mj_deleteData(belief_);
-}
+MujocoEye::~MujocoEye() = default;
 
 void MujocoEye::UpdateBelief() {
   const mjModel* m = world_->model();
   const RobotIndex& index = world_->index();
   core::ArmFeedback sensed = arm_->Sense();
-  mj_resetData(m, belief_);
-  for (int i = 0; i < kArm; ++i) belief_->qpos[index.qpos[i]] = sensed.joint_angles[i];
+  mjData* belief = belief_.get();
+  // what mj_resetData would give the inputs of the kinematics (qpos, mocap): nothing else of
+  // the belief is ever written (the renders put back the camera poses they override), so the
+  // rest keeps the reset state MakePooledData gave it, and a copy stands for a 4.7 MB reset
+  mju_copy(belief->qpos, m->qpos0, m->nq);
+  for (int body = 0; body < m->nbody; ++body) {
+    const int mocap = m->body_mocapid[body];
+    if (mocap < 0) continue;
+    mju_copy3(belief->mocap_pos + 3 * mocap, m->body_pos + 3 * body);
+    mju_copy4(belief->mocap_quat + 4 * mocap, m->body_quat + 4 * body);
+  }
+  for (int i = 0; i < kArm; ++i) belief->qpos[index.qpos[i]] = sensed.joint_angles[i];
   for (int finger : {kFingerLeft, kFingerRight}) {
-    belief_->qpos[index.qpos[finger]] = sensed.finger_separation / 2;
+    belief->qpos[index.qpos[finger]] = sensed.finger_separation / 2;
   }
   for (int head : {kHeadPan, kHeadTilt}) {
-    belief_->qpos[index.qpos[head]] = world_->set_points().position[head];
+    belief->qpos[index.qpos[head]] = world_->set_points().position[head];
   }
-  mj_kinematics(m, belief_);
-  mj_comPos(m, belief_);
-  mj_camlight(m, belief_);
+  mj_kinematics(m, belief);
+  mj_comPos(m, belief);
+  mj_camlight(m, belief);
 }
 
 render::StereoPair MujocoEye::Capture() {
@@ -129,7 +137,7 @@ render::StereoPair MujocoEye::CaptureObserved(const render::StereoRig& rig,
     truth = calibration_->TruePoses(d, rig.left, rig.right);
   }
   render::StereoPair pair =
-      render::CaptureStereo(Renderer(), d, belief_, rig, truth ? &*truth : nullptr, rgb_only);
+      render::CaptureStereo(Renderer(), d, belief_.get(), rig, truth ? &*truth : nullptr, rgb_only);
   // the noise of capture k depends on (seed, k, camera) only: not on threads or call order
   const uint64_t capture = TrialSeed(config_.noise_seed, captures_++);
   render::AddImageNoise(&pair.left, config_.noise_sigma, TrialSeed(capture, 0));
@@ -139,7 +147,8 @@ render::StereoPair MujocoEye::CaptureObserved(const render::StereoRig& rig,
 
 render::StereoPair MujocoEye::CaptureBelief() {
   UpdateBelief();
-  return render::CaptureStereo(Renderer(), belief_, belief_, rig_, nullptr, belief_frame_);
+  return render::CaptureStereo(Renderer(), belief_.get(), belief_.get(), rig_, nullptr,
+                               belief_frame_);
 }
 
 void MujocoEye::set_known_stations(const std::vector<core::StationDescriptor>& stations) {

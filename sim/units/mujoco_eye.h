@@ -17,6 +17,7 @@
 #include "render/object_window.h"
 #include "render/stereo_capture.h"
 #include "sim/errors/camera_calibration_error.h"
+#include "sim/physics/data_pool.h"
 #include "sim/physics/world.h"
 #include "sim/units/mujoco_arm.h"
 
@@ -115,7 +116,7 @@ class MujocoEye : public core::EyeUnit {
   // this thread's renderer of the scene (not owned), bound to this world's model before each use
   render::CameraRenderer* renderer_ = nullptr;
   render::CameraRenderer* Renderer();
-  mjData* belief_ = nullptr;           // the model posed as the robot believes
+  PooledData belief_;                  // the model posed as the robot believes
   render::FrameOptions belief_frame_;  // depth, the unknown bodies hidden, stations surveyed
   uint64_t captures_ = 0;              // observed pairs so far: the noise's draw index
 };
