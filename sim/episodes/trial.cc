@@ -11,7 +11,8 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
                      core::RecoveryHandler& recovery,
                      const std::vector<core::ExecutiveObserver*>& observers,
                      const StepHook& step_hook, const WorldReady& world_ready) {
-  World world(config.scene);
+  // settled once its scene is final (below): a reset before any step makes the same state
+  World world(config.scene, 0);
   ErrorSources arm_errors(config.arm_errors, StreamSeed(config.seed, RandomStream::kArm));
   if (config.pot_offsets) arm_errors.set_pot_offsets(*config.pot_offsets);
   for (const auto& [move, offset] : config.servo_injections) {
@@ -27,8 +28,8 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
     const int obstacle = RequireBody(world.model(), "obstacle1", config.scene);
     world.mutable_model()->body_pos[3 * obstacle] = (*config.obstacle_position)[0];
     world.mutable_model()->body_pos[3 * obstacle + 1] = (*config.obstacle_position)[1];
-    world.ResetToHome();
   }
+  bool settled = false;  // ApplyRockVariation puts the robot home and lets the scene settle
   ObjectStart start;
   if (!config.args.empty()) {
     start.body = BodyName(config.args[0]);
@@ -39,10 +40,12 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
     }
     if (body >= 0) {
       ApplyRockVariation(&world, body, config.rock);
+      settled = true;
       if (config.rock_pose) PlaceRock(&world, body, *config.rock_pose);
       start.position = TrueBodyPosition(world, body);
     }
   }
+  if (!settled) world.ResetToHome();
   if (step_hook) world.set_step_hook([&] { step_hook(world); });
   MujocoArm arm(&world, &arm_errors, config.arm);
   EyeConfig eye_config = config.eye;  // image noise from the trial's own stream
