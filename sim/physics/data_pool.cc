@@ -69,15 +69,27 @@ void PooledDataReleaser::operator()(mjData* data) const {
   }
 }
 
-PooledData MakePooledData(const mjModel* model) {
+PooledData TakePooledData(const mjModel* model) {
   std::string sizes = SizesOf(model);
   mjData* data = pool_gone ? nullptr : ThreadPool().Take(sizes);
-  if (data != nullptr) {
-    mj_resetData(model, data);
-  } else {
-    data = mj_makeData(model);
-  }
+  if (data == nullptr) data = mj_makeData(model);
   return PooledData(data, PooledDataReleaser{std::move(sizes)});
+}
+
+PooledData MakePooledData(const mjModel* model) {
+  PooledData data = TakePooledData(model);
+  mj_resetData(model, data.get());  // a new one's second reset: the same state
+  return data;
+}
+
+void ResetKinematicInputs(const mjModel* model, mjData* data) {
+  mju_copy(data->qpos, model->qpos0, model->nq);
+  for (int body = 0; body < model->nbody; ++body) {
+    const int mocap = model->body_mocapid[body];
+    if (mocap < 0) continue;
+    mju_copy3(data->mocap_pos + 3 * mocap, model->body_pos + 3 * body);
+    mju_copy4(data->mocap_quat + 4 * mocap, model->body_quat + 4 * body);
+  }
 }
 
 int PooledDataCount() {

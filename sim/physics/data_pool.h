@@ -28,6 +28,15 @@ using PooledData = std::unique_ptr<mjData, PooledDataReleaser>;
 // stack array before reading it (tests/sim/data_pool_test.cc runs trials on a stack of NaNs).
 PooledData MakePooledData(const mjModel* model);
 
+// An mjData for `model` as its last user left it (or new): for the kinematics alone, whose
+// inputs ResetKinematicInputs sets as a reset does, without rewriting the other 4.7 MB.
+PooledData TakePooledData(const mjModel* model);
+
+// Sets what mj_kinematics reads (qpos, mocap_pos, mocap_quat) as mj_resetData does: qpos0 and
+// the mocap bodies' places. mj_kinematics, mj_comPos, mj_camlight and the Jacobians then give
+// what they give on a reset mjData.
+void ResetKinematicInputs(const mjModel* model, mjData* data);
+
 // How many spare mjData this thread's pool holds.
 int PooledDataCount();
 

@@ -13,8 +13,9 @@ namespace mend::sim {
 std::vector<core::StationDescriptor> SceneStations(const mjModel* model) {
   std::vector<core::StationDescriptor> stations;
   // site positions in the world: the model's body_pos chain, computed on a scratch mjData
-  const PooledData scratch = MakePooledData(model);
+  const PooledData scratch = TakePooledData(model);
   mjData* data = scratch.get();
+  ResetKinematicInputs(model, data);
   mj_kinematics(model, data);
   for (int body = 1; body < model->nbody; ++body) {
     std::string name =

@@ -11,7 +11,7 @@ namespace mend::sim {
 World::World(const std::string& scene_path, double settle_s)
     : path_(scene_path), model_(LoadModel(scene_path)) {
   index_ = ResolveRobotIndex(model_.get(), path_);
-  data_ = MakePooledData(model_.get());
+  data_ = TakePooledData(model_.get());  // ResetToHome resets it
   ResetToHome(settle_s);
 }
 

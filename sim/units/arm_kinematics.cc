@@ -48,7 +48,8 @@ double OrientationDistance(const core::HandFrame& a, const core::HandFrame& b) {
 }
 
 ArmKinematics::ArmKinematics(const mjModel* model, const RobotIndex& index)
-    : model_(model), index_(index), data_(MakePooledData(model)) {
+    : model_(model), index_(index), data_(TakePooledData(model)) {
+  ResetKinematicInputs(model, data_.get());  // only kinematics and Jacobians run on it
   for (int i = 0; i < kServoCount; ++i) {
     if (i >= kArm) data_->qpos[index_.qpos[i]] = 0;
   }

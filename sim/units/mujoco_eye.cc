@@ -97,16 +97,10 @@ void MujocoEye::UpdateBelief() {
   const RobotIndex& index = world_->index();
   core::ArmFeedback sensed = arm_->Sense();
   mjData* belief = belief_.get();
-  // what mj_resetData would give the inputs of the kinematics (qpos, mocap): nothing else of
-  // the belief is ever written (the renders put back the camera poses they override), so the
-  // rest keeps the reset state MakePooledData gave it, and a copy stands for a 4.7 MB reset
-  mju_copy(belief->qpos, m->qpos0, m->nq);
-  for (int body = 0; body < m->nbody; ++body) {
-    const int mocap = m->body_mocapid[body];
-    if (mocap < 0) continue;
-    mju_copy3(belief->mocap_pos + 3 * mocap, m->body_pos + 3 * body);
-    mju_copy4(belief->mocap_quat + 4 * mocap, m->body_quat + 4 * body);
-  }
+  // the kinematics' inputs as mj_resetData would set them: nothing else of the belief is ever
+  // written (the renders put back the camera poses they override), so the rest keeps the reset
+  // state MakePooledData gave it, and a copy stands for a 4.7 MB reset
+  ResetKinematicInputs(m, belief);
   for (int i = 0; i < kArm; ++i) belief->qpos[index.qpos[i]] = sensed.joint_angles[i];
   for (int finger : {kFingerLeft, kFingerRight}) {
     belief->qpos[index.qpos[finger]] = sensed.finger_separation / 2;

@@ -76,6 +76,55 @@ TEST(DataPoolTest, AReusedMjDataIsInTheStateOfANewOne) {
   });
 }
 
+// The outputs of mj_kinematics, mj_comPos and mj_camlight equal.
+void ExpectSameKinematics(const mjModel* m, const mjData* a, const mjData* b) {
+  const auto same = [](const double* x, const double* y, int n) {
+    return std::memcmp(x, y, sizeof(double) * n) == 0;
+  };
+  EXPECT_TRUE(same(a->xpos, b->xpos, 3 * m->nbody));
+  EXPECT_TRUE(same(a->xquat, b->xquat, 4 * m->nbody));
+  EXPECT_TRUE(same(a->xmat, b->xmat, 9 * m->nbody));
+  EXPECT_TRUE(same(a->xipos, b->xipos, 3 * m->nbody));
+  EXPECT_TRUE(same(a->ximat, b->ximat, 9 * m->nbody));
+  EXPECT_TRUE(same(a->xanchor, b->xanchor, 3 * m->njnt));
+  EXPECT_TRUE(same(a->xaxis, b->xaxis, 3 * m->njnt));
+  EXPECT_TRUE(same(a->geom_xpos, b->geom_xpos, 3 * m->ngeom));
+  EXPECT_TRUE(same(a->geom_xmat, b->geom_xmat, 9 * m->ngeom));
+  EXPECT_TRUE(same(a->site_xpos, b->site_xpos, 3 * m->nsite));
+  EXPECT_TRUE(same(a->site_xmat, b->site_xmat, 9 * m->nsite));
+  EXPECT_TRUE(same(a->cam_xpos, b->cam_xpos, 3 * m->ncam));
+  EXPECT_TRUE(same(a->cam_xmat, b->cam_xmat, 9 * m->ncam));
+  EXPECT_TRUE(same(a->light_xpos, b->light_xpos, 3 * m->nlight));
+  EXPECT_TRUE(same(a->light_xdir, b->light_xdir, 3 * m->nlight));
+  EXPECT_TRUE(same(a->subtree_com, b->subtree_com, 3 * m->nbody));
+  EXPECT_TRUE(same(a->cinert, b->cinert, 10 * m->nbody));
+  EXPECT_TRUE(same(a->cdof, b->cdof, 6 * m->nv));
+}
+
+TEST(DataPoolTest, KinematicsOnATakenMjDataAreThoseOfAResetOne) {
+  InstallMujocoHandlers();
+  const ModelPtr model = LoadModel(testing::MjcfPath("pickup.xml"));
+  OnNewThread([&] {
+    {
+      PooledData data = MakePooledData(model.get());
+      for (int i = 0; i < model->nu; ++i) data->ctrl[i] = -0.4;
+      for (int i = 0; i < 300; ++i) mj_step(model.get(), data.get());
+    }
+    const PooledData taken = TakePooledData(model.get());  // as the steps left it
+    ASSERT_GT(taken->time, 0.5);
+    mjData* fresh = mj_makeData(model.get());
+    for (mjData* d : {taken.get(), fresh}) {
+      ResetKinematicInputs(model.get(), d);
+      d->qpos[model->jnt_qposadr[1]] = 0.3;  // a pose of the caller's
+      mj_kinematics(model.get(), d);
+      mj_comPos(model.get(), d);
+      mj_camlight(model.get(), d);
+    }
+    ExpectSameKinematics(model.get(), taken.get(), fresh);
+    mj_deleteData(fresh);
+  });
+}
+
 TEST(DataPoolTest, AnotherModelOfOtherSizesGetsItsOwnMjData) {
   InstallMujocoHandlers();
   const ModelPtr pickup = LoadModel(testing::MjcfPath("pickup.xml"));
