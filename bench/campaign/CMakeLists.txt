@@ -1,4 +1,4 @@
-add_executable(bench_campaign campaign_bench.cc)
+add_executable(bench_campaign campaign_bench.cc trial_physics.cc)
 target_link_libraries(bench_campaign PRIVATE mend_experiment benchmark::benchmark_main)
 target_compile_definitions(bench_campaign PRIVATE MEND_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_campaign_memory campaign_memory.cc)

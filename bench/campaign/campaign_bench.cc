@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <thread>
 
+#include "bench/campaign/trial_physics.h"
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model_parser.h"
 #include "render/gl_context.h"
@@ -46,13 +48,33 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// The cost of one raw mj_step on pickup.xml and of one LOCATE (stereo render + vision).
-std::pair<double, double> RawCosts() {
+// The EYE primitives a trial sent, by kind (the two cost different renders).
+class EyeCalls : public core::ExecutiveObserver {
+ public:
+  void OnEvent(const core::TraceEvent& event) override {
+    if (event.kind != core::EventKind::kPrimitiveSent) return;
+    if (event.text.rfind("(EYE LOCATE-RELATIVE-TO-HAND ", 0) == 0) {
+      ++relative;
+    } else if (event.text.rfind("(EYE ", 0) == 0) {
+      ++locate;
+    }
+  }
+  long locate = 0, relative = 0;
+};
+
+// Raw costs on pickup.xml at the home pose: one mj_step, one LOCATE and one
+// LOCATE-RELATIVE-TO-HAND (stereo renders + vision).
+struct RawCosts {
+  double home_step_s, locate_s, relative_s;
+};
+
+RawCosts MeasureRawCosts() {
   render::EnsureThreadGlContext();
   sim::World world(kData + "/mjcf/pickup.xml");
   Clock::time_point t0 = Clock::now();
   for (int i = 0; i < 5000; ++i) mj_step(world.model(), world.data());
-  const double step = Seconds(t0) / 5000;
+  RawCosts costs;
+  costs.home_step_s = Seconds(t0) / 5000;
   world.ResetToHome();
   sim::ErrorSources errors;
   sim::MujocoArm arm(&world, &errors);
@@ -61,58 +83,102 @@ std::pair<double, double> RawCosts() {
   eye.Locate("ROCK1");  // the renderer's first use makes its context
   t0 = Clock::now();
   for (int i = 0; i < 10; ++i) benchmark::DoNotOptimize(eye.Locate("ROCK1"));
-  return {step, Seconds(t0) / 10};
+  costs.locate_s = Seconds(t0) / 10;
+  t0 = Clock::now();
+  for (int i = 0; i < 5; ++i) benchmark::DoNotOptimize(eye.LocateRelativeToHand("ROCK1"));
+  costs.relative_s = Seconds(t0) / 5;
+  return costs;
 }
 
-// Trials 0..5 of the smoke campaign under mend: wall time against physics + renders.
+// Trials 0..5 of the smoke campaign under mend: wall time against physics + renders. The
+// physics is each trial's step count at the raw cost of mj_step on that trial's own states
+// (bench/campaign/trial_physics.h); ratio_home_step prices it at a resting arm's step instead.
 void BM_TrialOverhead(benchmark::State& state) {
   const Shipped& shipped = Load();
-  // warm up as a campaign does after its first trial: the scene compiled, the GL context made
-  campaign::RunCampaignTrial(shipped.smoke, 0, "mend", kData, shipped.knowledge, &shipped.models);
+  constexpr int kTrials = 6;
+  // warm up as a campaign does after its first trials: each scene compiled and given its
+  // renderer on this thread, the thread's mjData pool filled
+  for (int trial = 0; trial < kTrials; ++trial) {
+    campaign::RunCampaignTrial(shipped.smoke, trial, "mend", kData, shipped.knowledge,
+                               &shipped.models);
+  }
   double wall = 0;
   long steps = 0, vision = 0;
+  EyeCalls eye_calls;
+  bench::TrialPhysics physics;
   for (auto _ : state) {
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < kTrials; ++trial) {
       long trial_steps = 0;
-      const sim::StepHook count = [&](sim::World&) { ++trial_steps; };
+      const sim::StepHook sample = physics.NextTrial();
+      const sim::StepHook count = [&](sim::World& world) {
+        ++trial_steps;
+        sample(world);
+      };
       const Clock::time_point t0 = Clock::now();
-      campaign::CampaignTrial run = campaign::RunCampaignTrial(
-          shipped.smoke, trial, "mend", kData, shipped.knowledge, &shipped.models, {}, count);
+      campaign::CampaignTrial run =
+          campaign::RunCampaignTrial(shipped.smoke, trial, "mend", kData, shipped.knowledge,
+                                     &shipped.models, {&eye_calls}, count);
       wall += Seconds(t0);
-      const int calls = run.record["vision_calls"].get<int>();
       steps += trial_steps;
-      vision += calls;
+      vision += run.record["vision_calls"].get<int>();
     }
   }
   // measured after the trials, so that they run as in a campaign process
-  const auto [step_s, locate_s] = RawCosts();
-  const double floor = steps * step_s + vision * locate_s;
-  state.counters["wall_s"] = wall / state.iterations();
-  state.counters["physics_and_renders_s"] = floor / state.iterations();
+  const RawCosts raw = MeasureRawCosts();
+  const double step_s = physics.MeanStepSeconds();
+  const double renders = eye_calls.locate * raw.locate_s + eye_calls.relative * raw.relative_s;
+  const double floor = steps * step_s + renders;
+  const double home_floor = steps * raw.home_step_s + renders;
+  const double n = static_cast<double>(state.iterations());
+  state.counters["wall_s"] = wall / n;
+  state.counters["physics_and_renders_s"] = floor / n;
   state.counters["ratio"] = wall / floor;
-  state.counters["steps"] = double(steps) / state.iterations();
-  state.counters["vision_calls"] = double(vision) / state.iterations();
+  state.counters["ratio_home_step"] = wall / home_floor;
+  state.counters["steps"] = steps / n;
+  state.counters["vision_calls"] = vision / n;
+  state.counters["relative_calls"] = eye_calls.relative / n;
   state.counters["step_us"] = step_s * 1e6;
-  state.counters["locate_ms"] = locate_s * 1e3;
+  state.counters["home_step_us"] = raw.home_step_s * 1e6;
+  state.counters["locate_ms"] = raw.locate_s * 1e3;
+  state.counters["relative_ms"] = raw.relative_s * 1e3;
 }
 BENCHMARK(BM_TrialOverhead)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-// 40 trials of the smoke campaign under none and mend, with state.range(0) worker threads.
+// Items per second of BM_CampaignJobs with one job, for the speed-up of the runs after it.
+double jobs1_items_per_s = 0;
+
+// 40 trials of the smoke campaign under none and mend, with state.range(0) worker threads;
+// jobs2_over_jobs1 is the throughput against the one-job run's. Each run starts on a new
+// thread, as `mend campaign` starts in a new process: one job runs on the calling thread, and
+// this one's GL context, renderers and mjData pool (warm from BM_TrialOverhead) would give it
+// a start that the workers of two jobs do not have.
 void BM_CampaignJobs(benchmark::State& state) {
   const Shipped& shipped = Load();
   campaign::CampaignConfig config = shipped.smoke;
   config.trials = 40;
   config.policies = {"none", "mend"};
   const std::string dir = std::filesystem::temp_directory_path() / "mend_bench_campaign";
+  const int jobs = static_cast<int>(state.range(0));
+  double wall = 0;
   for (auto _ : state) {
     std::filesystem::remove_all(dir);
     campaign::CampaignRunOptions options;
     options.out_dir = dir;
     options.data_dir = kData;
-    options.jobs = static_cast<int>(state.range(0));
-    campaign::RunCampaign(config, options, shipped.knowledge, &shipped.models);
+    options.jobs = jobs;
+    const Clock::time_point t0 = Clock::now();
+    std::thread run(
+        [&] { campaign::RunCampaign(config, options, shipped.knowledge, &shipped.models); });
+    run.join();
+    wall += Seconds(t0);
   }
-  state.SetItemsProcessed(state.iterations() * config.trials * 2);
+  const double items = static_cast<double>(state.iterations()) * config.trials * 2;
+  state.SetItemsProcessed(static_cast<int64_t>(items));
+  const double items_per_s = items / wall;
+  if (jobs == 1) jobs1_items_per_s = items_per_s;
+  if (jobs > 1 && jobs1_items_per_s > 0) {
+    state.counters["jobs" + std::to_string(jobs) + "_over_jobs1"] = items_per_s / jobs1_items_per_s;
+  }
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_CampaignJobs)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
