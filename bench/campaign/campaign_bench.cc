@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
-#include <chrono>
 #include <filesystem>
 #include <thread>
 
+#include "bench/campaign/stopwatch.h"
 #include "bench/campaign/trial_physics.h"
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model_parser.h"
@@ -22,7 +22,6 @@
 namespace {
 
 using namespace mend;
-using Clock = std::chrono::steady_clock;
 
 const std::string kData = MEND_BENCH_DATA_DIR;
 
@@ -44,10 +43,6 @@ const Shipped& Load() {
   return *shipped;
 }
 
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
 // The EYE primitives a trial sent, by kind (the two cost different renders).
 class EyeCalls : public core::ExecutiveObserver {
  public:
@@ -65,34 +60,39 @@ class EyeCalls : public core::ExecutiveObserver {
 // Raw costs on pickup.xml at the home pose: one mj_step, one LOCATE and one
 // LOCATE-RELATIVE-TO-HAND (stereo renders + vision).
 struct RawCosts {
-  double home_step_s, locate_s, relative_s;
+  bench::Elapsed home_step, locate, relative;
 };
+
+bench::Elapsed Per(const bench::Elapsed& total, int count) {
+  return {total.wall_s / count, total.cpu_s / count};
+}
 
 RawCosts MeasureRawCosts() {
   render::EnsureThreadGlContext();
   sim::World world(kData + "/mjcf/pickup.xml");
-  Clock::time_point t0 = Clock::now();
-  for (int i = 0; i < 5000; ++i) mj_step(world.model(), world.data());
   RawCosts costs;
-  costs.home_step_s = Seconds(t0) / 5000;
+  bench::Stopwatch stopwatch;
+  for (int i = 0; i < 5000; ++i) mj_step(world.model(), world.data());
+  costs.home_step = Per(stopwatch.Read(), 5000);
   world.ResetToHome();
   sim::ErrorSources errors;
   sim::MujocoArm arm(&world, &errors);
   sim::CameraCalibrationError calibration;
   sim::MujocoEye eye(&world, &arm, &calibration);
   eye.Locate("ROCK1");  // the renderer's first use makes its context
-  t0 = Clock::now();
+  stopwatch = {};
   for (int i = 0; i < 10; ++i) benchmark::DoNotOptimize(eye.Locate("ROCK1"));
-  costs.locate_s = Seconds(t0) / 10;
-  t0 = Clock::now();
+  costs.locate = Per(stopwatch.Read(), 10);
+  stopwatch = {};
   for (int i = 0; i < 5; ++i) benchmark::DoNotOptimize(eye.LocateRelativeToHand("ROCK1"));
-  costs.relative_s = Seconds(t0) / 5;
+  costs.relative = Per(stopwatch.Read(), 5);
   return costs;
 }
 
 // Trials 0..5 of the smoke campaign under mend: wall time against physics + renders. The
 // physics is each trial's step count at the raw cost of mj_step on that trial's own states
 // (bench/campaign/trial_physics.h); ratio_home_step prices it at a resting arm's step instead.
+// ratio_cpu is ratio in the process's CPU time, which others' load on the machine leaves alone.
 void BM_TrialOverhead(benchmark::State& state) {
   const Shipped& shipped = Load();
   constexpr int kTrials = 6;
@@ -102,7 +102,7 @@ void BM_TrialOverhead(benchmark::State& state) {
     campaign::RunCampaignTrial(shipped.smoke, trial, "mend", kData, shipped.knowledge,
                                &shipped.models);
   }
-  double wall = 0;
+  bench::Elapsed trials;
   long steps = 0, vision = 0;
   EyeCalls eye_calls;
   bench::TrialPhysics physics;
@@ -114,33 +114,37 @@ void BM_TrialOverhead(benchmark::State& state) {
         ++trial_steps;
         sample(world);
       };
-      const Clock::time_point t0 = Clock::now();
+      const bench::Stopwatch stopwatch;
       campaign::CampaignTrial run =
           campaign::RunCampaignTrial(shipped.smoke, trial, "mend", kData, shipped.knowledge,
                                      &shipped.models, {&eye_calls}, count);
-      wall += Seconds(t0);
+      trials += stopwatch.Read();
       steps += trial_steps;
       vision += run.record["vision_calls"].get<int>();
     }
   }
   // measured after the trials, so that they run as in a campaign process
   const RawCosts raw = MeasureRawCosts();
-  const double step_s = physics.MeanStepSeconds();
-  const double renders = eye_calls.locate * raw.locate_s + eye_calls.relative * raw.relative_s;
-  const double floor = steps * step_s + renders;
-  const double home_floor = steps * raw.home_step_s + renders;
+  const bench::Elapsed step = physics.MeanStep();
+  const auto floor = [&](double step_s, double locate_s, double relative_s) {
+    return steps * step_s + eye_calls.locate * locate_s + eye_calls.relative * relative_s;
+  };
+  const double wall_floor = floor(step.wall_s, raw.locate.wall_s, raw.relative.wall_s);
   const double n = static_cast<double>(state.iterations());
-  state.counters["wall_s"] = wall / n;
-  state.counters["physics_and_renders_s"] = floor / n;
-  state.counters["ratio"] = wall / floor;
-  state.counters["ratio_home_step"] = wall / home_floor;
+  state.counters["wall_s"] = trials.wall_s / n;
+  state.counters["physics_and_renders_s"] = wall_floor / n;
+  state.counters["ratio"] = trials.wall_s / wall_floor;
+  state.counters["ratio_cpu"] =
+      trials.cpu_s / floor(step.cpu_s, raw.locate.cpu_s, raw.relative.cpu_s);
+  state.counters["ratio_home_step"] =
+      trials.wall_s / floor(raw.home_step.wall_s, raw.locate.wall_s, raw.relative.wall_s);
   state.counters["steps"] = steps / n;
   state.counters["vision_calls"] = vision / n;
   state.counters["relative_calls"] = eye_calls.relative / n;
-  state.counters["step_us"] = step_s * 1e6;
-  state.counters["home_step_us"] = raw.home_step_s * 1e6;
-  state.counters["locate_ms"] = raw.locate_s * 1e3;
-  state.counters["relative_ms"] = raw.relative_s * 1e3;
+  state.counters["step_us"] = step.wall_s * 1e6;
+  state.counters["home_step_us"] = raw.home_step.wall_s * 1e6;
+  state.counters["locate_ms"] = raw.locate.wall_s * 1e3;
+  state.counters["relative_ms"] = raw.relative.wall_s * 1e3;
 }
 BENCHMARK(BM_TrialOverhead)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
@@ -166,11 +170,11 @@ void BM_CampaignJobs(benchmark::State& state) {
     options.out_dir = dir;
     options.data_dir = kData;
     options.jobs = jobs;
-    const Clock::time_point t0 = Clock::now();
+    const bench::Stopwatch stopwatch;
     std::thread run(
         [&] { campaign::RunCampaign(config, options, shipped.knowledge, &shipped.models); });
     run.join();
-    wall += Seconds(t0);
+    wall += stopwatch.Read().wall_s;
   }
   const double items = static_cast<double>(state.iterations()) * config.trials * 2;
   state.SetItemsProcessed(static_cast<int64_t>(items));

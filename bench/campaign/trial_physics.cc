@@ -3,7 +3,6 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
 namespace mend::bench {
@@ -45,29 +44,29 @@ sim::StepHook TrialPhysics::NextTrial() {
   };
 }
 
-double TrialPhysics::MeanStepSeconds() const {
-  using Clock = std::chrono::steady_clock;
-  double seconds = 0;
+Elapsed TrialPhysics::MeanStep() const {
+  Elapsed total;
   long steps = 0;
   for (const Trial& trial : trials_) {
     if (!trial.model) continue;
     const mjModel* m = trial.model.get();
     mjData* d = mj_makeData(m);
     const int size = StateSize(m);
+    const Stopwatch stopwatch;
     for (std::size_t at = 0; at + size <= trial.states.size(); at += size) {
       const double* state = trial.states.data() + at;
       EachField(m, d, [&](double* field, int n) {
         std::copy_n(state, n, field);
         state += n;
       });
-      const Clock::time_point t0 = Clock::now();
       mj_step(m, d);
-      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
       ++steps;
     }
+    total += stopwatch.Read();
     mj_deleteData(d);
   }
-  return steps > 0 ? seconds / steps : 0;
+  if (steps == 0) return {};
+  return {total.wall_s / steps, total.cpu_s / steps};
 }
 
 long TrialPhysics::samples() const {

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "bench/campaign/stopwatch.h"
 #include "sim/episodes/trial.h"
 #include "sim/physics/model_loader.h"
 
@@ -20,8 +21,9 @@ class TrialPhysics {
   // A step hook for the next trial, to be given to it (one per trial, used while this lives).
   sim::StepHook NextTrial();
 
-  // Steps once from each recorded state and returns the mean cost of one mj_step (s).
-  double MeanStepSeconds() const;
+  // Steps once from each recorded state and returns the mean cost of one mj_step, the state's
+  // copy included (a few hundred numbers against some 10 us of step).
+  Elapsed MeanStep() const;
 
   // How many states were recorded.
   long samples() const;
