@@ -1,5 +1,13 @@
 #include "tools/campaign/io/json_lines.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
 #include "core/diagnostic.h"
 #include "core/text_file.h"
 #include "tools/campaign/io/usage_error.h"
@@ -34,6 +42,20 @@ UsageError LineError(const std::string& path, int line, const std::string& messa
                     core::EscapeInput(message, core::kMaxMessageBytes));
 }
 
+// Line `number` of `path` (without its newline and CR) as JSON.
+nlohmann::json ParseLine(std::string_view line, const std::string& path, int number) {
+  if (!JsonNestsAtMost(line)) {
+    throw LineError(path, number,
+                    "not a JSON record (arrays and objects nest more than " +
+                        std::to_string(kMaxJsonDepth) + " deep)");
+  }
+  try {
+    return nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception& e) {
+    throw LineError(path, number, std::string("not a JSON record (") + e.what() + ")");
+  }
+}
+
 }  // namespace
 
 std::vector<nlohmann::json> ParseJsonLines(std::string_view text, const std::string& path,
@@ -50,16 +72,7 @@ std::vector<nlohmann::json> ParseJsonLines(std::string_view text, const std::str
     }
     std::string_view line = text.substr(start, end - start);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (!JsonNestsAtMost(line)) {
-      throw LineError(path, number,
-                      "not a JSON record (arrays and objects nest more than " +
-                          std::to_string(kMaxJsonDepth) + " deep)");
-    }
-    try {
-      lines.push_back(nlohmann::json::parse(line));
-    } catch (const nlohmann::json::exception& e) {
-      throw LineError(path, number, std::string("not a JSON record (") + e.what() + ")");
-    }
+    lines.push_back(ParseLine(line, path, number));
     start = end + 1;
   }
   return lines;
@@ -70,6 +83,55 @@ std::vector<nlohmann::json> ReadJsonLines(const std::string& path, bool drop_tor
       core::ReadTextFile(path, core::kMaxRecordFileBytes, core::TextMode::kBytes);
   if (!text.ok()) throw UsageError(path + ": " + text.diagnostics.front().message);
   return ParseJsonLines(*text.value, path, drop_torn);
+}
+
+JsonLineReader::JsonLineReader(const std::string& path, bool drop_torn)
+    : path_(path), drop_torn_(drop_torn) {
+  const std::string reason = core::NotRegularFileReason(path);
+  if (!reason.empty()) throw UsageError(core::EscapeControlBytes(path) + ": " + reason);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  struct stat st;
+  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const std::string why = fd < 0 ? std::strerror(errno) : "not a regular file";
+    if (fd >= 0) ::close(fd);
+    throw UsageError(core::EscapeControlBytes(path) + ": cannot read it: " + why);
+  }
+  file_ = ::fdopen(fd, "rb");
+  if (!file_) {
+    ::close(fd);
+    throw UsageError(core::EscapeControlBytes(path) + ": cannot read it: " + std::strerror(errno));
+  }
+}
+
+JsonLineReader::~JsonLineReader() {
+  if (file_) std::fclose(file_);
+  std::free(buffer_);
+}
+
+bool JsonLineReader::Next(nlohmann::json* record) {
+  const ssize_t read = ::getline(&buffer_, &capacity_, file_);
+  if (read <= 0) {
+    if (std::ferror(file_)) {
+      throw UsageError(core::EscapeControlBytes(path_) + ": read failed: " + std::strerror(errno));
+    }
+    return false;
+  }
+  ++line_;
+  std::string_view line(buffer_, static_cast<std::size_t>(read));
+  if (line.size() > kMaxJsonLineBytes) {
+    throw LineError(path_, line_,
+                    "the line is longer than " + std::to_string(kMaxJsonLineBytes) + " bytes");
+  }
+  if (line.back() != '\n') {
+    if (drop_torn_) return false;
+    throw LineError(path_, line_, "the last line is incomplete");
+  }
+  complete_bytes_ += line.size();
+  line.remove_suffix(1);
+  if (line_ == 1 && line.substr(0, 3) == "\xef\xbb\xbf") line.remove_prefix(3);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  *record = ParseLine(line, path_, line_);
+  return true;
 }
 
 }  // namespace mend::campaign

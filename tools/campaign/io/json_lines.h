@@ -3,6 +3,8 @@
 #ifndef MEND_TOOLS_CAMPAIGN_IO_JSON_LINES_H_
 #define MEND_TOOLS_CAMPAIGN_IO_JSON_LINES_H_
 
+#include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -25,7 +27,42 @@ std::vector<nlohmann::json> ParseJsonLines(std::string_view text, const std::str
                                            bool drop_torn);
 
 // ParseJsonLines of the file at `path` (core::ReadTextFile, at most kMaxRecordFileBytes).
+// For files MEND wrote itself that stay small; results.jsonl is read with JsonLineReader.
 std::vector<nlohmann::json> ReadJsonLines(const std::string& path, bool drop_torn);
+
+// The most bytes one line may hold (a record of the standard campaign holds about 1.5 KB).
+inline constexpr std::size_t kMaxJsonLineBytes = std::size_t{64} << 20;
+
+// Reads a JSON Lines file one record at a time, so that memory is bounded by the longest line,
+// not by the file (a campaign of 10^6 trials writes gigabytes). Lines are read as
+// ParseJsonLines reads them: a leading byte-order mark and a CR before the newline ignored, a
+// torn last line dropped when `drop_torn`, else UsageError "PATH:LINE: ...".
+class JsonLineReader {
+ public:
+  // Opens `path`, a regular file (a FIFO or device is refused without blocking), else throws
+  // UsageError "PATH: why".
+  JsonLineReader(const std::string& path, bool drop_torn);
+  ~JsonLineReader();
+  JsonLineReader(const JsonLineReader&) = delete;
+  JsonLineReader& operator=(const JsonLineReader&) = delete;
+
+  // The next record, or false at the end of the file.
+  bool Next(nlohmann::json* record);
+  // The line number of the record Next returned last (1-based).
+  int line() const { return line_; }
+  // The bytes of the complete lines read so far (where a torn last line starts, at the end).
+  std::uint64_t complete_bytes() const { return complete_bytes_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  bool drop_torn_;
+  std::FILE* file_ = nullptr;
+  char* buffer_ = nullptr;
+  std::size_t capacity_ = 0;
+  int line_ = 0;
+  std::uint64_t complete_bytes_ = 0;
+};
 
 }  // namespace mend::campaign
 
