@@ -16,6 +16,7 @@
 #include "sim/units/mujoco_arm.h"
 #include "sim/units/mujoco_eye.h"
 #include "tools/campaign/records/trial_record.h"
+#include "tools/campaign/runner/campaign_dir.h"
 #include "tools/campaign/runner/campaign_runner.h"
 #include "tools/campaign/runner/campaign_trial.h"
 
@@ -166,6 +167,8 @@ void BM_CampaignJobs(benchmark::State& state) {
   double wall = 0;
   for (auto _ : state) {
     std::filesystem::remove_all(dir);
+    const auto claim = campaign::ClaimCampaignDir("--out", dir, campaign::Claim::kCreate);
+    claim->Keep();
     campaign::CampaignRunOptions options;
     options.out_dir = dir;
     options.data_dir = kData;

@@ -9,6 +9,7 @@
 
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model_parser.h"
+#include "tools/campaign/runner/campaign_dir.h"
 #include "tools/campaign/runner/campaign_runner.h"
 
 namespace {
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
   config->policies = {policy};
   const std::string dir = std::filesystem::temp_directory_path() / "mend_bench_memory";
   std::filesystem::remove_all(dir);
+  auto claim = campaign::ClaimCampaignDir("--out", dir, campaign::Claim::kCreate);
+  claim->Keep();
   campaign::CampaignRunOptions options;
   options.out_dir = dir;
   options.data_dir = data;
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
     while (next_mark <= p.done) next_mark = next_mark == 1000 ? 2000 : next_mark + 2000;
   };
   campaign::RunCampaign(*config, options, *knowledge.value, &*models.value);
+  claim.reset();
   std::filesystem::remove_all(dir);
   return 0;
 }

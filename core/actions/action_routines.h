@@ -144,6 +144,11 @@ class ActionRoutines {
   // INTERPRET-ROUTINE: the primitives that carry out `call` in the current `world`.
   virtual Interpretation Interpret(const ActionCall& call, const WorldModel& world) const = 0;
 
+  // The most MOVETOs INTERPRET sends for one call: a campaign's servo injection hits one of
+  // them (its `motion`, 0 .. MaxMoves() - 1). 0 for the actions that send none (the SEPARATE
+  // specialisations, the EYE's).
+  virtual int MaxMoves() const { return 0; }
+
   // FINISH-UP-ROUTINE: checks completion conditions against the `replies` of the primitives
   // and updates `world` (the hand descriptor is already updated from each ARM reply). The
   // default checks nothing beyond the primitives' own completion messages.

@@ -13,6 +13,9 @@ class Approach : public ActionRoutines {
   explicit Approach(const ActionTuning& tuning)
       : ActionRoutines("APPROACH", {ParamKind::kObject}, tuning) {}
 
+  // MaxMoves: the approach move.
+  int MaxMoves() const override { return 1; }
+
   // INTERPRET: MOVETO the approach frame above the object's believed location.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
     const ObjectDescriptor* object = world.FindObject(Arg(call, 0));

@@ -15,6 +15,9 @@ class Lift : public ActionRoutines {
   explicit Lift(const ActionTuning& tuning)
       : ActionRoutines("LIFT", {ParamKind::kObject}, tuning) {}
 
+  // MaxMoves: straight up.
+  int MaxMoves() const override { return 1; }
+
   // INTERPRET: one MOVETO, the hand's frame raised by the lift height.
   Interpretation Interpret(const ActionCall& /*call*/, const WorldModel& world) const override {
     const HandFrame& hand = world.hand().frame;

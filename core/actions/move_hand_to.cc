@@ -11,6 +11,9 @@ class MoveHandTo : public ActionRoutines {
   explicit MoveHandTo(const ActionTuning& tuning)
       : ActionRoutines("MOVE-HAND-TO", {ParamKind::kFrame}, tuning) {}
 
+  // MaxMoves: the move to the frame.
+  int MaxMoves() const override { return 1; }
+
   // INTERPRET: one MOVETO to the named frame descriptor.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
     const FrameDescriptor* frame = world.FindFrame(Arg(call, 0));

@@ -14,6 +14,10 @@ class MoveHandToGrasp : public ActionRoutines {
   explicit MoveHandToGrasp(const ActionTuning& tuning)
       : ActionRoutines("MOVE-HAND-TO-GRASP", {ParamKind::kObject}, tuning) {}
 
+  // MaxMoves: to the approach point above the object (left out when the hand is there), then down
+  // to the grasp frame.
+  int MaxMoves() const override { return 2; }
+
   // INTERPRET: the grasp frame from the object descriptor (position at the object, height
   // clipped above the support level; approach straight down; sliding along the grasp
   // direction the EYE suggested). Unless the hand is already there, it goes first to the

@@ -21,6 +21,9 @@ class MoveHandToGraspPerpendicular : public ActionRoutines {
       : ActionRoutines(std::move(name), {ParamKind::kObject, ParamKind::kFrame}, tuning),
         turn_(turn) {}
 
+  // MaxMoves: up, turn, down (MoveFromFailureFrame).
+  int MaxMoves() const override { return 3; }
+
   // INTERPRET: up, turn the sliding vector to approach x sliding (times turn_), down at the
   // same place.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {

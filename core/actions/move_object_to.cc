@@ -11,6 +11,9 @@ class MoveObjectTo : public ActionRoutines {
   explicit MoveObjectTo(const ActionTuning& tuning)
       : ActionRoutines("MOVE-OBJECT-TO", {ParamKind::kObject, ParamKind::kFrame}, tuning) {}
 
+  // MaxMoves: the move to the frame.
+  int MaxMoves() const override { return 1; }
+
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
     const FrameDescriptor* frame = world.FindFrame(Arg(call, 1));
     if (frame == nullptr) return {{}, "no frame " + Arg(call, 1)};

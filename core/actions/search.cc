@@ -18,6 +18,9 @@ class Search : public ActionRoutines {
       : ActionRoutines(std::move(name), {ParamKind::kObject, ParamKind::kFrame}, tuning),
         side_(side) {}
 
+  // MaxMoves: up, over, down (MoveFromFailureFrame).
+  int MaxMoves() const override { return 3; }
+
   // INTERPRET: up, over to the point under the touching finger, down to the grasp height.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {
     const double spread = world.hand().max_separation / 2 + tuning().pad_thickness / 2;

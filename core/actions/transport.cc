@@ -20,6 +20,9 @@ class Transport : public ActionRoutines {
   explicit Transport(const ActionTuning& tuning)
       : ActionRoutines("TRANSPORT", {ParamKind::kObject, ParamKind::kStation}, tuning) {}
 
+  // MaxMoves: up to the carry height, over the place, down onto it.
+  int MaxMoves() const override { return 3; }
+
   // INTERPRET: lift, carry over the station, lower to the placing frame computed from
   // GRASP-HEIGHT, so the object's bottom ends just above the station top.
   Interpretation Interpret(const ActionCall& call, const WorldModel& world) const override {

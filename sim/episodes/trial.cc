@@ -79,6 +79,7 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   result.simulated_seconds = world.data()->time - started;
   result.fault = world.fault();
   result.stopped = world.stopped();
+  injector.Finish();
   result.fired_injections = injector.fired();
   return result;
 }

@@ -72,6 +72,9 @@ class ErrorSources {
     injected_at_[move] = offset;
   }
 
+  // Undoes InjectServoErrorAtMove(move) (an injection whose motion never came).
+  void CancelServoErrorAtMove(int move) { injected_at_.erase(move); }
+
   // How many MOVETOs have drawn their servo error so far.
   int moves() const { return moves_; }
 

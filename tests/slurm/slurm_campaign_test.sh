@@ -226,7 +226,7 @@ for ((i = 0; i < kShards; i++)); do
   [ -s "$sharded/shard-$i/results.jsonl" ] || fail "shard $i wrote no $sharded/shard-$i/results.jsonl"
 done
 [ ! -e "$sharded/shard-$kShards" ] || fail "a shard $kShards exists: the array ran more than $kShards tasks"
-[ -s "$sharded/report.html" ] || fail "the merge job wrote no report.html"
+[ -s "$sharded/campaign/report.html" ] || fail "the merge job wrote no report.html"
 
 note "running the same campaign unsharded"
 bounded "$mend" campaign --config "$config" --trials "$kTrials" --seed "$kSeed" \
@@ -235,8 +235,8 @@ note "unsharded campaign done"
 
 for f in results.jsonl summary.json; do
   [ -s "$direct/$f" ] || fail "the unsharded run wrote no $f"
-  if ! cmp "$direct/$f" "$sharded/$f"; then
-    diff "$direct/$f" "$sharded/$f" | head -n 20 >&2 || true
+  if ! cmp "$direct/$f" "$sharded/campaign/$f"; then
+    diff "$direct/$f" "$sharded/campaign/$f" | head -n 20 >&2 || true
     fail "$f: merged shards differ from the unsharded run"
   fi
 done

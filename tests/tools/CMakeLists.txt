@@ -36,6 +36,13 @@ mend_add_test(tools_campaign_cli_test SOURCES campaign_cli_test.cc LIBS nlohmann
 target_include_directories(tools_campaign_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tools_campaign_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_campaign_cli_test mend)
+# A campaign directory nothing corrupts: one writer, a user's files kept, merge and resume checks
+# (small campaigns: 4 trials of none and mend, without pictures, but for one case).
+mend_add_test(tools_campaign_dir_cli_test SOURCES campaign_dir_cli_test.cc
+              LIBS nlohmann_json::nlohmann_json)
+target_include_directories(tools_campaign_dir_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tools_campaign_dir_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
+add_dependencies(tools_campaign_dir_cli_test mend)
 # Script tests of the mend binary on the smoke campaign: NAME runs NAME.sh MEND CONFIG WORKDIR.
 # Heavy (whole campaigns): left out of the sanitizer build's run.
 function(mend_add_campaign_script_test name timeout)

@@ -65,6 +65,26 @@ TEST(TestsMinCliTest, JsonHasTheIssueKeys) {
             nlohmann::json({"PALM-TOUCH", "OUTSIDE-GRASP"}));
 }
 
+// --json through a symbolic link replaces the file it names and keeps the link; "-" is stdout.
+TEST(TestsMinCliTest, JsonIsWrittenThroughALinkOrToStdout) {
+  namespace fs = std::filesystem;
+  const fs::path dir = TempDir() + "/link";
+  fs::create_directories(dir);
+  std::ofstream(dir / "target.json") << "old";
+  fs::remove(dir / "link.json");
+  fs::create_symlink("target.json", dir / "link.json");
+  auto result =
+      RunMend("tests-min '" + kShipped + "' --json '" + (dir / "link.json").string() + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+  EXPECT_EQ(ReadJson((dir / "target.json").string())["min_size"], 2);
+  auto out = RunMend("tests-min '" + kShipped + "' --json -");
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const std::string text = out.output.substr(out.output.rfind("\n{\n") + 1);
+  EXPECT_EQ(nlohmann::json::parse(text)["min_size"], 2);
+  EXPECT_FALSE(fs::exists("-"));
+}
+
 TEST(TestsMinCliTest, CostsAndPriorsChangeTheAnswer) {
   std::string csv = WriteCsv("costs.csv",
                              "test,A,B,C,cost\n"

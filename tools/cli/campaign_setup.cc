@@ -11,6 +11,7 @@
 #include "sim/physics/world.h"
 #include "sim/truth/task_score.h"
 #include "tools/campaign/io/data_dir.h"
+#include "tools/campaign/trial/injection_targets.h"
 #include "tools/campaign/trial/outcome_models.h"
 #include "tools/campaign/trial/world_sampler.h"
 
@@ -67,7 +68,8 @@ campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
           : flags.config;
   std::vector<campaign::ConfigError> errors;
   std::optional<campaign::CampaignConfig> config = campaign::LoadCampaignConfig(path, &errors);
-  if (!config) {
+  if (config) errors = campaign::CheckInjectionTargets(*config);
+  if (!config || !errors.empty()) {
     if (errors.empty()) throw UsageError(path + ": not a campaign config");
     // printed as they are (no second "error:" prefix), the first kMaxPrintedDiagnostics
     std::string text;

@@ -1,5 +1,6 @@
 #include "tools/cli/cmd_campaign.h"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/data_dir.h"
 #include "tools/campaign/report/report.h"
+#include "tools/campaign/runner/campaign_dir.h"
 #include "tools/campaign/runner/campaign_files.h"
 #include "tools/campaign/runner/campaign_finish.h"
 #include "tools/campaign/runner/campaign_runner.h"
@@ -37,8 +39,14 @@ struct CampaignOptions {
   bool resume = false;
   std::string out = "campaign";
   std::vector<std::string> merge;
+  bool allow_partial = false;
   bool no_pictures = false;
+  std::vector<std::string> given;  // the flags given on the command line
 };
+
+// The flags that choose what to run, which --merge takes from its shards.
+constexpr const char* kRunFlags[] = {"--config", "--trials", "--seed",
+                                     "--policy", "--shard",  "--resume"};
 
 // "I/N" -> (I, N), 0 <= I < N.
 std::pair<int, int> ParseShard(const std::string& text) {
@@ -55,20 +63,36 @@ std::pair<int, int> ParseShard(const std::string& text) {
 }
 
 void PrintEnd(const nlohmann::json& summary, const std::string& dir) {
+  if (summary.contains("incomplete")) {
+    std::cout << "INCOMPLETE: " << summary["incomplete"]["records"] << " of "
+              << summary["incomplete"]["expected"]
+              << " records; every figure below is of the records there are\n";
+  }
   std::cout << campaign::SummaryTable(summary);
   std::cout << "wrote " << dir << "/results.jsonl, " << dir << "/summary.json\n";
   std::cout << "report: " << dir << "/report.html\n";
 }
 
 int Merge(const std::filesystem::path& data_dir, const CampaignOptions& options) {
-  std::string text;
-  campaign::MergeShards(options.merge, options.out, data_dir.string(), &text);
-  std::vector<campaign::ConfigError> errors;
-  auto config = campaign::ParseCampaignConfig(text, options.out + "/config.toml", &errors);
-  if (!config) throw UsageError(options.out + "/config.toml: does not parse");
+  for (const char* flag : kRunFlags) {
+    if (std::find(options.given.begin(), options.given.end(), flag) != options.given.end()) {
+      throw UsageError(std::string(flag) +
+                       " with --merge: a merge takes the campaign from its shards' config.toml; "
+                       "give --merge, --out, --allow-partial, --jobs and --no-pictures only");
+    }
+  }
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const auto claim = campaign::ClaimCampaignDir("--out", options.out, campaign::Claim::kCreate);
+  const campaign::MergeResult merged =
+      campaign::MergeShards(options.merge, options.out, data_dir.string(), options.allow_partial);
+  claim->Keep();
+  std::vector<campaign::ConfigError> errors;
+  auto config =
+      campaign::ParseCampaignConfig(merged.config_text, options.out + "/config.toml", &errors);
+  if (!config) throw UsageError(options.out + "/config.toml: does not parse");
   const nlohmann::json summary = campaign::FinishCampaign(
-      *config, {options.out, data_dir.string(), options.jobs, !options.no_pictures},
+      *config,
+      {options.out, data_dir.string(), options.jobs, !options.no_pictures, merged.expected},
       shipped.knowledge, &shipped.models);
   PrintEnd(summary, options.out);
   return kExitOk;
@@ -78,6 +102,7 @@ int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& optio
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   campaign::CheckOutputDir("--out", options.out);
   if (!options.merge.empty()) return Merge(data_dir, options);
+  if (options.allow_partial) throw UsageError("--allow-partial: only with --merge");
   campaign::CampaignConfig config = LoadCampaign(data_dir, options.flags);
   const auto [shard_index, shard_count] =
       options.shard.empty() ? std::pair<int, int>{0, 1} : ParseShard(options.shard);
@@ -92,10 +117,13 @@ int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& optio
   run.shard_count = shard_count;
   run.resume = options.resume;
   run.stop = &g_interrupted;
+  const auto claim = campaign::ClaimCampaignDir(
+      "--out", options.out, options.resume ? campaign::Claim::kExisting : campaign::Claim::kCreate);
   ProgressPrinter printer;
   run.progress = [&](const campaign::CampaignProgress& p) { printer.Update(p); };
   // the banner once the directory is accepted, so that a refused one gets its error line only
   run.started = [&](int workers) {
+    claim->Keep();
     std::cerr << "campaign: " << config.path << ", " << config.trials << " trials, seed "
               << config.seed << ", policies";
     for (const std::string& p : config.policies) std::cerr << " " << p;
@@ -107,10 +135,11 @@ int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& optio
       campaign::RunCampaign(config, run, shipped.knowledge, &shipped.models);
   std::signal(SIGINT, SIG_DFL);
   printer.Finish();
-  const nlohmann::json summary = campaign::FinishCampaign(
-      config,
-      {options.out, data_dir.string(), run.jobs, !options.no_pictures && !result.interrupted},
-      shipped.knowledge, &shipped.models);
+  const nlohmann::json summary =
+      campaign::FinishCampaign(config,
+                               {options.out, data_dir.string(), run.jobs,
+                                !options.no_pictures && !result.interrupted, result.total},
+                               shipped.knowledge, &shipped.models);
   PrintEnd(summary, options.out);
   if (result.interrupted) {
     std::cerr << "campaign: interrupted after " << result.written << " new records; continue with "
@@ -145,9 +174,9 @@ void AddCampaignCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
                       "Campaign config (TOML; default bench/campaigns/standard.toml; format: "
                       "bench/campaigns/README.md)");
   command->add_option("--trials", options->flags.trials, "Trials (overrides the config)")
-      ->check(IntegerIn(1, campaign::kMaxTrials));
+      ->transform(IntegerIn(1, campaign::kMaxTrials));
   command->add_option("--seed", options->flags.seed, "Campaign seed (overrides the config)")
-      ->check(IntegerIn(0, kMaxSeed));
+      ->transform(IntegerIn(0, kMaxSeed));
   command->add_option("--policy", options->flags.policies,
                       "Policies, comma-separated: none,retry,replan,fra,moa,mend (overrides the "
                       "config)");
@@ -157,11 +186,22 @@ void AddCampaignCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   command->add_flag("--resume", options->resume,
                     "Continue the campaign in --out (refused for another config)");
   command->add_option("--out", options->out, "Output directory")->capture_default_str();
-  command->add_option("--merge", options->merge, "Join these shard directories into --out")
+  command
+      ->add_option("--merge", options->merge,
+                   "Join these shard directories into --out: every (trial, policy) of the "
+                   "campaign exactly once, checked")
       ->expected(1, -1);
+  command->add_flag("--allow-partial", options->allow_partial,
+                    "With --merge: join shards that miss records or whole shards (a deliberate "
+                    "partial merge; summary.json says \"incomplete\")");
   command->add_flag("--no-pictures", options->no_pictures,
                     "Skip the failure trees and outcome snapshots (faster)");
-  command->callback([=] { *exit_code = RunCampaignCommand(*global, *options); });
+  command->callback([=] {
+    for (const CLI::Option* option : command->get_options()) {
+      if (option->count() > 0) options->given.push_back(option->get_name());
+    }
+    *exit_code = RunCampaignCommand(*global, *options);
+  });
 }
 
 void AddReportCommand(CLI::App* app, const GlobalOptions*, int* exit_code) {
@@ -173,6 +213,7 @@ void AddReportCommand(CLI::App* app, const GlobalOptions*, int* exit_code) {
       "Example: mend report campaign");
   command->add_option("DIR", *dir, "Campaign directory")->required();
   command->callback([=] {
+    const auto claim = campaign::ClaimCampaignDir("report", *dir, campaign::Claim::kLockOnly);
     std::string error;
     if (!campaign::WriteReport(*dir, &error)) throw UsageError(error);
     std::cout << "report: " << *dir << "/report.html\n";

@@ -210,7 +210,7 @@ void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
       "campaign ran, 2 on bad input.");
   command->add_option("--action", options->action, "The action: move-hand-to-grasp")->required();
   command->add_option("--trials", options->trials, "Number of trials")
-      ->check(IntegerIn(1, campaign::kMaxTrials))
+      ->transform(IntegerIn(1, campaign::kMaxTrials))
       ->required();
   AddSeedOption(command, &options->seed, "Seed of the campaign");
   command->add_option("--config", options->config,

@@ -166,8 +166,8 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     json["zero_calibration_error"] = SweepJson(ideal);
     json["target_locate_met"] = locate_met;
     json["target_lrth_met"] = lrth_met;
-    campaign::WriteFileAtomically(options.json, json.dump(2) + "\n");
-    std::cout << "wrote " << options.json << "\n";
+    campaign::WriteOutputFile(options.json, json.dump(2) + "\n");
+    if (options.json != campaign::kStdout) std::cout << "wrote " << options.json << "\n";
   }
   return locate_met && lrth_met ? kExitOk : kExitNotAchieved;
 }
@@ -189,7 +189,7 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       "targets are met (no calibration error: LOCATE p95 <= 10 mm; with it: "
       "LOCATE-RELATIVE-TO-HAND p95 <= a third of LOCATE's), 3 when not.");
   command->add_option("--placements", options->placements, "Number of rock placements")
-      ->check(IntegerIn(1, 100000))
+      ->transform(IntegerIn(1, 100000))
       ->capture_default_str();
   AddSeedOption(command, &options->seed, "Seed of the placements and calibration errors");
   command
@@ -207,7 +207,9 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
                    "LOCATE-RELATIVE-TO-HAND (m)")
       ->check(NumberIn(0.05, 0.4))
       ->capture_default_str();
-  command->add_option("--json", options->json, "Also write the results to this JSON file");
+  command->add_option("--json", options->json,
+                      "Also write the results to this JSON file (- for stdout; a link is written "
+                      "through to its file)");
   AddJobsOption(command, &options->jobs,
                 "each with its own World; the numbers do not depend on it");
   command->add_option("--scene", options->scene, "Scene file holding rock1")->capture_default_str();

@@ -103,8 +103,8 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
   if (options.json.empty()) {
     std::cout << line;
   } else {
-    campaign::WriteFileAtomically(options.json, line);
-    std::cout << "wrote " << options.json << "\n";
+    campaign::WriteOutputFile(options.json, line);
+    if (options.json != campaign::kStdout) std::cout << "wrote " << options.json << "\n";
   }
   if (watch.video) {
     std::cout << "wrote " << options.video << " (" << watch.video->frames() << " frames)\n";
@@ -157,9 +157,8 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   }
   std::cout << FormatPolicyRun(run);
   if (!options.json.empty()) {
-    campaign::WriteFileAtomically(options.json,
-                                  campaign::PolicyRunToJson(config, run).dump(2) + "\n");
-    std::cout << "wrote " << options.json << "\n";
+    campaign::WriteOutputFile(options.json, campaign::PolicyRunToJson(config, run).dump(2) + "\n");
+    if (options.json != campaign::kStdout) std::cout << "wrote " << options.json << "\n";
   }
   if (watch.video) {
     std::cout << "wrote " << options.video << " (" << watch.video->frames() << " frames)\n";
@@ -190,7 +189,7 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
                       "record the campaign writes for it (a replay; --seed overrides the "
                       "campaign seed)");
   command->add_option("--trial", options->trial, "With --config: the trial to run (0-based)")
-      ->check(IntegerIn(0, std::numeric_limits<int>::max()));
+      ->transform(IntegerIn(0, std::numeric_limits<int>::max()));
   command->add_option("--args", options->args, "Constant arguments, e.g. ROCK1 STATION1");
   command->add_option("--plan-file", options->plan_files, "Extra .plan files (repeatable)")
       ->check(CLI::ExistingFile);
@@ -204,7 +203,9 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
       "Seed of the trial's background errors (small servo errors, potentiometer offsets)");
   command->add_flag("--trace", options->trace,
                     "Print the flow of control and data between MEND and the operative modules");
-  command->add_option("--json", options->json, "Write the final trace and status as JSON");
+  command->add_option("--json", options->json,
+                      "Write the final trace and status as JSON (- for stdout; a link is written "
+                      "through to its file)");
   command->add_option("--video", options->video,
                       "Record the trial from the overview camera (.avi, MJPG)");
   command
@@ -212,7 +213,7 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
                    "Recovery policy: none, retry, replan, fra, moa or mend")
       ->capture_default_str();
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
-      ->check(IntegerIn(0, 100))
+      ->transform(IntegerIn(0, 100))
       ->capture_default_str();
   command->callback([=] {
     options->seed_given = seed->count() > 0;

@@ -62,8 +62,8 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
     nlohmann::json record = campaign::PolicyRunToJson(config, run);
     record["scenario"] = scenario.name;
     record["section"] = scenario.section;
-    campaign::WriteFileAtomically(options.json, record.dump(2) + "\n");
-    std::cout << "wrote " << options.json << "\n";
+    campaign::WriteOutputFile(options.json, record.dump(2) + "\n");
+    if (options.json != campaign::kStdout) std::cout << "wrote " << options.json << "\n";
   }
   if (!options.dot.empty()) {
     for (const std::string& file : WriteFailureTreeDot(run, options.dot)) {
@@ -96,9 +96,11 @@ void AddScenarioCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   AddSeedOption(command, &options->seed,
                 "Seed of the rest of the world (the injected error dominates)");
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
-      ->check(IntegerIn(0, 100))
+      ->transform(IntegerIn(0, 100))
       ->capture_default_str();
-  command->add_option("--json", options->json, "Write the record as JSON");
+  command->add_option(
+      "--json", options->json,
+      "Write the record as JSON (- for stdout; a link is written through to its file)");
   command->add_option("--dot", options->dot,
                       "Write the last failure tree as Graphviz DOT (and .svg if dot is found)");
   command->callback([=] { *exit_code = RunScenario(*global, *options); });

@@ -235,7 +235,7 @@ int RunTestsMin(const TestsMinOptions& options) {
   }
   PrintText(matrix, options, result);
   if (!options.json.empty()) {
-    campaign::WriteFileAtomically(options.json, ResultJson(matrix, options, result).dump(2) + "\n");
+    campaign::WriteOutputFile(options.json, ResultJson(matrix, options, result).dump(2) + "\n");
   }
   return kExitOk;
 }
@@ -270,9 +270,11 @@ void AddTestsMinCommand(CLI::App* app, const GlobalOptions* /*global*/, int* exi
                    "Budget of the exact search, in branch-and-bound nodes: when it runs out the "
                    "best set found is printed as not proven optimal, with a lower bound on the "
                    "optimum (JSON: \"optimal\": false, lower_bound), and the exit code is 0")
-      ->check(IntegerIn(1, std::numeric_limits<int64_t>::max()))
+      ->transform(IntegerIn(1, std::numeric_limits<int64_t>::max()))
       ->capture_default_str();
-  command->add_option("--json", options->json, "Also write the result as JSON to this file");
+  command->add_option("--json", options->json,
+                      "Also write the result as JSON to this file (- for stdout; a link is written "
+                      "through to its file)");
   command->callback([=] { *exit_code = RunTestsMin(*options); });
 }
 

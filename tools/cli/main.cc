@@ -20,6 +20,7 @@
 #include "tools/cli/cmd_snapshot.h"
 #include "tools/cli/cmd_tests_min.h"
 #include "tools/cli/global_options.h"
+#include "tools/cli/option_checks.h"
 
 namespace {
 
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
   AddSnapshotCommand(&app, &global, &exit_code);
   AddTestsMinCommand(&app, &global, &exit_code);
   AddDiscoverCommand(&app, &global, &exit_code);
+  RefuseEmptyValues(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -31,8 +31,32 @@ std::string Shortest(double value) {
 CLI::Validator IntegerIn(std::int64_t lo, std::int64_t hi) {
   const std::string expected = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
   return CLI::Validator(
-      [=](std::string& text) { return Refusal(text, core::ToInteger(text, lo, hi), expected); },
+      [=](std::string& text) {
+        const core::Converted<std::int64_t> value = core::ToInteger(text, lo, hi);
+        const std::string refusal = Refusal(text, value, expected);
+        // decimal for CLI11 too, which would read "010" as octal 8 and refuse "09"
+        if (refusal.empty()) text = std::to_string(*value.value);
+        return refusal;
+      },
       "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
+
+CLI::Validator NotEmpty() {
+  return CLI::Validator(
+      [](std::string& text) {
+        return text.empty() ? std::string("an empty value; give one, or leave the option out")
+                            : std::string();
+      },
+      "");
+}
+
+void RefuseEmptyValues(CLI::App* app) {
+  for (CLI::Option* option : app->get_options()) {
+    if (option->get_type_size_min() > 0) option->check(NotEmpty());
+  }
+  for (CLI::App* command : app->get_subcommands([](const CLI::App*) { return true; })) {
+    RefuseEmptyValues(command);
+  }
 }
 
 CLI::Validator NumberIn(double lo, double hi) {
@@ -44,7 +68,7 @@ CLI::Validator NumberIn(double lo, double hi) {
 
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::string& help) {
   return command->add_option("--seed", *seed, help + " (0..2^63-1)")
-      ->check(IntegerIn(0, kMaxSeed))
+      ->transform(IntegerIn(0, kMaxSeed))
       ->capture_default_str();
 }
 
@@ -57,7 +81,7 @@ CLI::Option* AddJobsOption(CLI::App* command, int* jobs, const std::string& what
                        std::to_string(hardware) + " hardware threads here). Capped at twice the " +
                        "hardware threads (" + std::to_string(campaign::MaxJobs()) +
                        ") and at one per item; the start-up line prints the count used")
-      ->check(IntegerIn(1, std::numeric_limits<int>::max()));
+      ->transform(IntegerIn(1, std::numeric_limits<int>::max()));
 }
 
 }  // namespace mend::tools

@@ -13,8 +13,15 @@ namespace mend::tools {
 // The seeds every subcommand accepts: those a campaign config accepts (0..2^63-1).
 inline constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
 
-// Integers in [lo, hi].
+// Integers in [lo, hi], written in decimal ("010" is ten, never octal eight). Rewrites the text
+// to its plain decimal form, so add it with ->transform(), not ->check().
 CLI::Validator IntegerIn(std::int64_t lo, std::int64_t hi);
+
+// A value that is not empty (`--config ''` is refused, not read as "the default").
+CLI::Validator NotEmpty();
+
+// Adds NotEmpty to every option of `app` and its subcommands that takes a value.
+void RefuseEmptyValues(CLI::App* app);
 
 // Finite numbers in [lo, hi].
 CLI::Validator NumberIn(double lo, double hi);

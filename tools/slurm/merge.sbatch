@@ -4,9 +4,10 @@
 #   MEND=build/tools/mend OUT=runs/std sbatch --dependency=afterok:<array job id> \
 #     tools/slurm/merge.sbatch
 #
-# Runs `mend campaign --merge $OUT/shard-0 $OUT/shard-1 ... --out $OUT`, which writes the
-# results.jsonl and summary.json an unsharded run writes, then `mend report $OUT`
-# ($OUT/report.html). tools/slurm/submit.sh submits it after tools/slurm/campaign.sbatch.
+# Runs `mend campaign --merge $OUT/shard-0 $OUT/shard-1 ... --out $OUT/campaign`, which writes
+# the results.jsonl and summary.json an unsharded run writes, then `mend report $OUT/campaign`
+# ($OUT/campaign/report.html). The merge goes into a directory of its own: mend writes only
+# into an empty directory or a campaign's, and $OUT holds the shards and the logs. tools/slurm/submit.sh submits it after tools/slurm/campaign.sbatch.
 #
 # Settings come from the environment (sbatch hands the caller's environment to the job):
 #   MEND    the mend binary (required)
@@ -46,7 +47,8 @@ done
 shards=("${by_index[@]}")
 
 echo "merge.sbatch: job ${SLURM_JOB_ID:-?} on $(hostname), $(date -u +%FT%TZ):" \
-     "merging ${#shards[@]} shards into $OUT"
-"$MEND" campaign --merge "${shards[@]}" --out "$OUT"
-"$MEND" report "$OUT"
-echo "merge.sbatch: wrote $OUT/results.jsonl, $OUT/summary.json and $OUT/report.html"
+     "merging ${#shards[@]} shards into $OUT/campaign"
+"$MEND" campaign --merge "${shards[@]}" --out "$OUT/campaign"
+"$MEND" report "$OUT/campaign"
+echo "merge.sbatch: wrote $OUT/campaign/results.jsonl, $OUT/campaign/summary.json and" \
+     "$OUT/campaign/report.html"

@@ -96,4 +96,5 @@ if [ "$rc" -ne 0 ] || { [ -n "$state" ] && [ "$state" != COMPLETED ]; }; then
        "status $rc); a failed shard cancels it: see $OUT/logs/" >&2
   exit 1
 fi
-echo "submit.sh: done: $OUT/results.jsonl, $OUT/summary.json, $OUT/report.html"
+echo "submit.sh: done: $OUT/campaign/results.jsonl, $OUT/campaign/summary.json," \
+     "$OUT/campaign/report.html"

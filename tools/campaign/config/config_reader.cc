@@ -1,6 +1,7 @@
 #include "tools/campaign/config/config_reader.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/suggest.h"
 
@@ -233,6 +234,12 @@ std::optional<Distribution> ConfigReader::DistributionTable(const toml::table& t
   if (!pair) return std::nullopt;
   const auto [a, b] = *pair;
   if (form == "uniform") {
+    if (a <= b && !std::isfinite(b - a)) {
+      Error(value, key + ".uniform",
+            "the width max - min of [" + ExactNumber(a) + ", " + ExactNumber(b) +
+                "] overflows a double; give a narrower range");
+      return std::nullopt;
+    }
     if (a <= b) return Distribution::Uniform(a, b);
     Error(value, key + ".uniform",
           "expected min <= max, got [" + ExactNumber(a) + ", " + ExactNumber(b) + "]");
@@ -240,6 +247,12 @@ std::optional<Distribution> ConfigReader::DistributionTable(const toml::table& t
   }
   if (b < 0) {
     Error(value, key + ".normal", "the sigma must be >= 0, got " + ExactNumber(b));
+    return std::nullopt;
+  }
+  if (!std::isfinite(std::abs(a) + 40 * b)) {
+    Error(value, key + ".normal",
+          "mean " + ExactNumber(a) + " and sigma " + ExactNumber(b) +
+              " give draws that overflow a double; give smaller ones");
     return std::nullopt;
   }
   Distribution d = Distribution::Normal(a, b);

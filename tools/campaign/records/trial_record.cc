@@ -73,12 +73,14 @@ int InformationActions(const PolicyRun& run) {
   return count;
 }
 
-json Head(const WorldSample& sample, const std::string& policy) {
+// The record's first keys; its world lists the injections `applied` (those whose MOVETO ran).
+json Head(const WorldSample& sample, const std::string& policy,
+          const std::vector<sim::FiredInjection>& applied) {
   json record;
   record["trial"] = sample.trial;
   record["seed"] = sample.seed;
   record["policy"] = policy;
-  record["world"] = WorldToJson(sample);
+  record["world"] = WorldToJson(sample, &applied);
   return record;
 }
 
@@ -91,7 +93,8 @@ void VisionCounter::OnEvent(const core::TraceEvent& event) {
 }
 
 json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_calls) {
-  json record = Head(sample, std::string(recovery::PolicyName(run.policy)));
+  json record =
+      Head(sample, std::string(recovery::PolicyName(run.policy)), run.result.fired_injections);
   const bool believed = run.result.run.status == core::RunStatus::kAchieved;
   const bool success = run.result.score.scored && run.result.score.success;
   record["status"] = run.result.fault.empty() ? std::string(recovery::TrialStatusName(run.status))
@@ -113,7 +116,7 @@ json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_cal
 }
 
 json ErrorRecord(const WorldSample& sample, const std::string& policy, const std::string& what) {
-  json record = Head(sample, policy);
+  json record = Head(sample, policy, {});  // nothing ran: nothing was applied
   record["status"] = "sim_error";
   record["success"] = false;
   record["believed_success"] = false;

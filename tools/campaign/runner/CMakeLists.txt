@@ -1,6 +1,7 @@
 # mend_campaign_runner: campaigns on worker threads (the indexed runner), their directory and
 # files, resume, shards, merge, provenance, and the EYE's evaluation on the same runner.
 add_library(mend_campaign_runner
+  campaign_dir.cc
   campaign_files.cc
   campaign_finish.cc
   campaign_runner.cc

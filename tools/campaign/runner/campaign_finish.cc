@@ -5,11 +5,13 @@
 
 #include "render/image_io.h"
 #include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/json_lines.h"
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/pictures/failure_tree_files.h"
 #include "tools/campaign/pictures/outcome_pictures.h"
 #include "tools/campaign/records/true_causes.h"
 #include "tools/campaign/report/report.h"
+#include "tools/campaign/runner/campaign_dir.h"
 #include "tools/campaign/runner/campaign_files.h"
 #include "tools/campaign/runner/campaign_trial.h"
 #include "tools/campaign/runner/indexed_runner.h"
@@ -124,10 +126,12 @@ json FinishCampaign(const CampaignConfig& config, const FinishOptions& options,
   json summary = Summarise(config, records);
   const json provenance = ReadProvenance(options.dir);
   if (provenance.is_object()) summary["provenance"] = provenance;
+  const long long held = static_cast<long long>(records.size());
+  if (held < options.expected_records) {
+    summary["incomplete"] = {{"records", held}, {"expected", options.expected_records}};
+  }
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
-  std::error_code ec;
-  fs::remove_all(options.dir + "/trees", ec);
-  fs::remove_all(options.dir + "/snapshots", ec);
+  RemovePictures(options.dir);
   if (options.pictures) {
     fs::create_directories(options.dir + "/trees");
     fs::create_directories(options.dir + "/snapshots");

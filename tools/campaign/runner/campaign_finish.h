@@ -19,6 +19,10 @@ struct FinishOptions {
   std::string data_dir;  // holds mjcf/
   int jobs = 1;
   bool pictures = true;  // failure trees and snapshots (replays); off: summary and report only
+  // The records the directory should hold (its shard's, or the campaign's for a merge); when
+  // it holds fewer (an interrupted run, a merge with --allow-partial), summary.json says so in
+  // "incomplete": {"records", "expected"}. 0: not checked.
+  long long expected_records = 0;
 };
 
 // Writes dir/summary.json, dir/trees/, dir/snapshots/ and dir/report.html; returns the

@@ -4,8 +4,6 @@
 #include <map>
 #include <mutex>
 
-#include "tools/campaign/config/canonical_toml.h"
-#include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/runner/campaign_files.h"
 #include "tools/campaign/runner/campaign_trial.h"
 #include "tools/campaign/runner/indexed_runner.h"
@@ -45,21 +43,6 @@ class OrderedWriter {
   std::vector<json> written_;
 };
 
-void CheckResumed(const std::vector<json>& done, const std::vector<WorkItem>& items,
-                  const std::string& dir) {
-  if (done.size() > items.size()) {
-    throw UsageError("--resume: " + dir + "/results.jsonl holds more records than the campaign");
-  }
-  for (size_t i = 0; i < done.size(); ++i) {
-    if (done[i].value("trial", -1) != items[i].trial ||
-        done[i].value("policy", std::string()) != items[i].policy) {
-      throw UsageError("--resume: " + dir + "/results.jsonl:" + std::to_string(i + 1) +
-                       ": expected trial " + std::to_string(items[i].trial) + " under " +
-                       items[i].policy + "; the file is not this campaign's");
-    }
-  }
-}
-
 void Count(const json& record, CampaignProgress* progress) {
   auto& [successes, records] = progress->successes[record["policy"].get<std::string>()];
   successes += record["success"].get<bool>();
@@ -75,17 +58,13 @@ std::string ShardName(int index, int count) {
 CampaignRunResult RunCampaign(const CampaignConfig& config, const CampaignRunOptions& options,
                               const core::Knowledge& knowledge,
                               const recovery::OutcomeModels* models) {
-  const std::vector<WorkItem> items =
-      ShardItems(config.trials, config.policies, options.shard_index, options.shard_count);
-  const std::vector<json> done = PrepareCampaignDir(
-      options.out_dir, CanonicalToml(config), ShardName(options.shard_index, options.shard_count),
-      CampaignProvenance(config, options.data_dir), options.resume);
-  CheckResumed(done, items, options.out_dir);
-
+  const ShardPlan items(config.trials, config.policies, options.shard_index, options.shard_count);
   CampaignProgress progress;
-  progress.total = static_cast<int>(items.size());
-  progress.done = progress.resumed = static_cast<int>(done.size());
-  for (const json& record : done) Count(record, &progress);
+  progress.total = items.size();
+  progress.done = progress.resumed = PrepareCampaignDir(
+      options.out_dir, config, items, ShardName(options.shard_index, options.shard_count),
+      CampaignProvenance(config, options.data_dir), options.resume,
+      [&](const json& record) { Count(record, &progress); });
 
   RecordWriter writer(options.out_dir);
   OrderedWriter ordered(&writer, progress.done);
@@ -98,7 +77,7 @@ CampaignRunResult RunCampaign(const CampaignConfig& config, const CampaignRunOpt
   RunIndexed(
       remaining, workers,
       [&](int k) {
-        const WorkItem& item = items[first + k];
+        const WorkItem item = items.At(first + k);
         const Clock::time_point t0 = Clock::now();
         CampaignTrial trial =
             RunCampaignTrial(config, item.trial, item.policy, options.data_dir, knowledge, models);

@@ -1,5 +1,6 @@
 #include "tools/campaign/trial/world_sampler.h"
 
+#include <algorithm>
 #include <random>
 
 #include "sim/errors/random_stream.h"
@@ -178,13 +179,16 @@ sim::TrialConfig TrialConfigFor(const CampaignConfig& config, const WorldSample&
   return trial;
 }
 
-nlohmann::json WorldToJson(const WorldSample& sample) {
+nlohmann::json WorldToJson(const WorldSample& sample,
+                           const std::vector<sim::FiredInjection>* applied) {
   nlohmann::json world = nlohmann::json::object();
   for (const auto& [key, v] : sample.values) world[key] = v;
   world["wedged"] = sample.wedged;
   world["clutter"] = sample.clutter;
   nlohmann::json injections = nlohmann::json::array();
   for (const sim::ActionServoInjection& injection : sample.injections) {
+    const auto same = [&](const sim::FiredInjection& f) { return f.name == injection.name; };
+    if (applied && std::none_of(applied->begin(), applied->end(), same)) continue;
     injections.push_back({{"name", injection.name},
                           {"action", injection.action},
                           {"motion", injection.motion},

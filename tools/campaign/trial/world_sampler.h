@@ -33,8 +33,11 @@ sim::TrialConfig TrialConfigFor(const CampaignConfig& config, const WorldSample&
                                 const std::string& data_dir);
 
 // The record's "world": every sampled value, the wedged and clutter draws and the injections
-// that happen (name, action, motion, offset), in a fixed key order.
-nlohmann::json WorldToJson(const WorldSample& sample);
+// (name, action, motion, offset), in a fixed key order. With `applied`, only the injections
+// it lists (sim::TrialResult::fired_injections: those whose MOVETO ran); without, every one
+// sampled.
+nlohmann::json WorldToJson(const WorldSample& sample,
+                           const std::vector<sim::FiredInjection>* applied = nullptr);
 
 // The scene a config's task runs in when it names none.
 std::string DefaultScene(const CampaignConfig& config);

@@ -1,6 +1,7 @@
 // Tests for tools/campaign/runner/campaign_trial.cc: a trial whose physics diverges is a sim_error
 // record carrying MuJoCo's warning, a trial past its simulated-time limit is a timeout record,
-// and neither throws; the smoke campaign's trials 0 and 1, under two policies.
+// and neither throws; the smoke campaign's trials 0 and 1, under two policies; an injection is
+// listed only where it was applied.
 #include "tools/campaign/runner/campaign_trial.h"
 
 #include <gmock/gmock.h>
@@ -93,6 +94,35 @@ INSTANTIATE_TEST_SUITE_P(SmokeTrials, CampaignTrialFaultTest,
                          ::testing::Combine(::testing::Values(0, 1),
                                             ::testing::Values(std::string("none"),
                                                               std::string("mend"))));
+
+// A servo injection sampled in every trial but aimed at an action PICKUP never runs
+// (TRANSPORT) is never applied: the record does not list it and no failure is scored as its
+// SERVO-ERROR; the smoke config's own injections still are, where they ran (several trials).
+TEST(CampaignTrialInjectionTest, AnInjectionIsListedAndScoredOnlyWhereItWasApplied) {
+  const Shipped& shipped = Load();
+  CampaignConfig config = shipped.smoke;
+  ServoInjection never;
+  never.name = "never-runs";
+  never.action = "TRANSPORT";
+  never.probability = 1;
+  never.joints[0] = Distribution::Fixed(0.04);
+  config.injections.push_back(never);
+  int applied = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const CampaignTrial out =
+        RunCampaignTrial(config, trial, "none", kData, shipped.knowledge, &shipped.models);
+    for (const auto& injection : out.record["world"]["injections"]) {
+      EXPECT_NE(injection["name"], "never-runs") << "trial " << trial;
+      ++applied;
+    }
+    for (const auto& failure : out.record["failures"]) {
+      for (const auto& cause : failure["true_causes"]) {
+        EXPECT_NE(cause, "SERVO-ERROR@TRANSPORT") << "trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(applied, 0) << "no smoke injection ran in trials 0-5: the test shows nothing";
+}
 
 }  // namespace
 }  // namespace mend::campaign
