@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 
 #include "core/diagnostic.h"
@@ -35,24 +34,17 @@ bool JsonNestsAtMost(std::string_view line, int max_depth) {
 
 namespace {
 
-// The error about line `line` of `path`, printed after "mend: error: ": escaped and cut, for
-// it may quote the file.
-UsageError LineError(const std::string& path, int line, const std::string& message) {
-  return UsageError(core::EscapeControlBytes(path) + ":" + std::to_string(line) + ": " +
-                    core::EscapeInput(message, core::kMaxMessageBytes));
-}
-
 // Line `number` of `path` (without its newline and CR) as JSON.
 nlohmann::json ParseLine(std::string_view line, const std::string& path, int number) {
   if (!JsonNestsAtMost(line)) {
-    throw LineError(path, number,
-                    "not a JSON record (arrays and objects nest more than " +
-                        std::to_string(kMaxJsonDepth) + " deep)");
+    throw JsonLineError(path, number,
+                        "not a JSON record (arrays and objects nest more than " +
+                            std::to_string(kMaxJsonDepth) + " deep)");
   }
   try {
     return nlohmann::json::parse(line);
   } catch (const nlohmann::json::exception& e) {
-    throw LineError(path, number, std::string("not a JSON record (") + e.what() + ")");
+    throw JsonLineError(path, number, std::string("not a JSON record (") + e.what() + ")");
   }
 }
 
@@ -68,7 +60,7 @@ std::vector<nlohmann::json> ParseJsonLines(std::string_view text, const std::str
     const std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) {
       if (drop_torn) break;
-      throw LineError(path, number, "the last line is incomplete");
+      throw JsonLineError(path, number, "the last line is incomplete");
     }
     std::string_view line = text.substr(start, end - start);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -85,51 +77,85 @@ std::vector<nlohmann::json> ReadJsonLines(const std::string& path, bool drop_tor
   return ParseJsonLines(*text.value, path, drop_torn);
 }
 
-JsonLineReader::JsonLineReader(const std::string& path, bool drop_torn)
-    : path_(path), drop_torn_(drop_torn) {
+// The message is printed after "mend: error: ": escaped and cut, for it may quote the file.
+JsonLineError::JsonLineError(const std::string& path, int line, const std::string& reason)
+    : UsageError(core::EscapeControlBytes(path) + (line > 0 ? ":" + std::to_string(line) : "") +
+                 ": " + core::EscapeInput(reason, core::kMaxMessageBytes)),
+      line_(line),
+      reason_(reason) {}
+
+JsonLineReader::JsonLineReader(const std::string& path, bool drop_torn, std::size_t max_line_bytes)
+    : path_(path), drop_torn_(drop_torn), max_line_bytes_(max_line_bytes) {
   const std::string reason = core::NotRegularFileReason(path);
-  if (!reason.empty()) throw UsageError(core::EscapeControlBytes(path) + ": " + reason);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (!reason.empty()) throw JsonLineError(path, 0, "cannot read the file: " + reason);
+  // O_NONBLOCK: a FIFO put in the file's place after the check must not block the open
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   struct stat st;
-  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    const std::string why = fd < 0 ? std::strerror(errno) : "not a regular file";
-    if (fd >= 0) ::close(fd);
-    throw UsageError(core::EscapeControlBytes(path) + ": cannot read it: " + why);
+  if (fd_ < 0 || ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const std::string why = fd_ < 0 ? std::strerror(errno) : "it is not a regular file";
+    if (fd_ >= 0) ::close(fd_);
+    throw JsonLineError(path, 0, "cannot read the file: " + why);
   }
-  file_ = ::fdopen(fd, "rb");
-  if (!file_) {
-    ::close(fd);
-    throw UsageError(core::EscapeControlBytes(path) + ": cannot read it: " + std::strerror(errno));
-  }
+  block_.resize(std::size_t{1} << 16);
 }
 
 JsonLineReader::~JsonLineReader() {
-  if (file_) std::fclose(file_);
-  std::free(buffer_);
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool JsonLineReader::Refill() {
+  for (;;) {
+    const ssize_t n = ::read(fd_, block_.data(), block_.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw JsonLineError(path_, 0, std::string("read failed: ") + std::strerror(errno));
+    block_start_ = 0;
+    block_end_ = static_cast<std::size_t>(n);
+    return n > 0;
+  }
+}
+
+bool JsonLineReader::NextLine(std::string_view* line, bool* complete) {
+  text_.clear();
+  *complete = false;
+  // up to the newline, block by block; never more than max_line_bytes_ bytes in memory
+  while (!*complete) {
+    if (block_start_ == block_end_ && !Refill()) break;
+    const char* start = block_.data() + block_start_;
+    const std::size_t available = block_end_ - block_start_;
+    const void* newline = std::memchr(start, '\n', available);
+    const std::size_t take =
+        newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - start) + 1
+                : available;
+    if (text_.size() + take > max_line_bytes_) {
+      throw JsonLineError(path_, line_ + 1,
+                          "the line is longer than " + std::to_string(max_line_bytes_) + " bytes");
+    }
+    text_.append(start, take);
+    block_start_ += take;
+    *complete = newline != nullptr;
+  }
+  if (text_.empty()) return false;
+  ++line_;
+  std::string_view text(text_);
+  if (*complete) {
+    complete_bytes_ += text.size();
+    text.remove_suffix(1);
+    if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  }
+  if (line_ == 1 && text.substr(0, 3) == "\xef\xbb\xbf") text.remove_prefix(3);
+  *line = text;
+  return true;
 }
 
 bool JsonLineReader::Next(nlohmann::json* record) {
-  const ssize_t read = ::getline(&buffer_, &capacity_, file_);
-  if (read <= 0) {
-    if (std::ferror(file_)) {
-      throw UsageError(core::EscapeControlBytes(path_) + ": read failed: " + std::strerror(errno));
-    }
-    return false;
+  std::string_view line;
+  bool complete = false;
+  if (!NextLine(&line, &complete)) return false;
+  if (!complete) {
+    // a file of a byte-order mark alone holds no line, as for ParseJsonLines
+    if (drop_torn_ || line.empty()) return false;
+    throw JsonLineError(path_, line_, "the last line is incomplete");
   }
-  ++line_;
-  std::string_view line(buffer_, static_cast<std::size_t>(read));
-  if (line.size() > kMaxJsonLineBytes) {
-    throw LineError(path_, line_,
-                    "the line is longer than " + std::to_string(kMaxJsonLineBytes) + " bytes");
-  }
-  if (line.back() != '\n') {
-    if (drop_torn_) return false;
-    throw LineError(path_, line_, "the last line is incomplete");
-  }
-  complete_bytes_ += line.size();
-  line.remove_suffix(1);
-  if (line_ == 1 && line.substr(0, 3) == "\xef\xbb\xbf") line.remove_prefix(3);
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   *record = ParseLine(line, path_, line_);
   return true;
 }

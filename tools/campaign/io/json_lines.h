@@ -3,12 +3,14 @@
 #ifndef MEND_TOOLS_CAMPAIGN_IO_JSON_LINES_H_
 #define MEND_TOOLS_CAMPAIGN_IO_JSON_LINES_H_
 
+#include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "tools/campaign/io/usage_error.h"
 
 namespace mend::campaign {
 
@@ -33,33 +35,58 @@ std::vector<nlohmann::json> ReadJsonLines(const std::string& path, bool drop_tor
 // The most bytes one line may hold (a record of the standard campaign holds about 1.5 KB).
 inline constexpr std::size_t kMaxJsonLineBytes = std::size_t{64} << 20;
 
+// The UsageError of a JSON Lines reader: what() is "PATH:LINE: REASON" (or "PATH: REASON" about
+// the whole file, line 0), path and reason escaped; line() and reason() keep them apart for
+// callers that word their own messages (the report).
+class JsonLineError : public UsageError {
+ public:
+  JsonLineError(const std::string& path, int line, const std::string& reason);
+  int line() const { return line_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  int line_;
+  std::string reason_;
+};
+
 // Reads a JSON Lines file one record at a time, so that memory is bounded by the longest line,
 // not by the file (a campaign of 10^6 trials writes gigabytes). Lines are read as
 // ParseJsonLines reads them: a leading byte-order mark and a CR before the newline ignored, a
-// torn last line dropped when `drop_torn`, else UsageError "PATH:LINE: ...".
+// torn last line dropped when `drop_torn`, else JsonLineError "PATH:LINE: ...". A line of more
+// than `max_line_bytes` bytes (its newline included) is refused as soon as that many are read.
 class JsonLineReader {
  public:
   // Opens `path`, a regular file (a FIFO or device is refused without blocking), else throws
-  // UsageError "PATH: why".
-  JsonLineReader(const std::string& path, bool drop_torn);
+  // JsonLineError "PATH: cannot read the file: why" (as ReadJsonLines says it).
+  JsonLineReader(const std::string& path, bool drop_torn,
+                 std::size_t max_line_bytes = kMaxJsonLineBytes);
   ~JsonLineReader();
   JsonLineReader(const JsonLineReader&) = delete;
   JsonLineReader& operator=(const JsonLineReader&) = delete;
 
   // The next record, or false at the end of the file.
   bool Next(nlohmann::json* record);
-  // The line number of the record Next returned last (1-based).
+  // The next line as text, without its newline, a CR before it and (line 1) a byte-order mark,
+  // valid until the next call; a last line without its newline is returned too, with
+  // `*complete` false (drop_torn does not apply). False at the end of the file.
+  bool NextLine(std::string_view* line, bool* complete);
+  // The line number of the line or record returned last (1-based).
   int line() const { return line_; }
   // The bytes of the complete lines read so far (where a torn last line starts, at the end).
   std::uint64_t complete_bytes() const { return complete_bytes_; }
   const std::string& path() const { return path_; }
 
  private:
+  // Reads more of the file into block_; false at its end.
+  bool Refill();
+
   std::string path_;
   bool drop_torn_;
-  std::FILE* file_ = nullptr;
-  char* buffer_ = nullptr;
-  std::size_t capacity_ = 0;
+  std::size_t max_line_bytes_;
+  int fd_ = -1;
+  std::vector<char> block_;
+  std::size_t block_start_ = 0, block_end_ = 0;
+  std::string text_;  // the line being read
   int line_ = 0;
   std::uint64_t complete_bytes_ = 0;
 };
