@@ -1,6 +1,7 @@
 # mend_campaign_report: report.html and its SVG charts, from a campaign directory's files
 # alone. No MuJoCo, OpenCV, GL or sim/.
 add_library(mend_campaign_report
+  record_digest.cc
   report.cc
   report_html.cc
   report_json.cc

@@ -16,7 +16,9 @@
 //     success_ci[lo,hi].
 // Keys read from each results.jsonl record: trial, policy (both required), info_actions, and
 // failures[]: label, action, explanation.kind, explanation.reason (to caption the failure tree
-// of each explanation kind with the first trial that has one).
+// of each explanation kind with the first trial that has one). results.jsonl is read one line
+// at a time into a RecordDigest (tools/campaign/report/record_digest.h): the report of 10^6
+// trials needs no more memory than that of 10.
 #ifndef MEND_TOOLS_CAMPAIGN_REPORT_REPORT_H_
 #define MEND_TOOLS_CAMPAIGN_REPORT_REPORT_H_
 
@@ -25,6 +27,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "tools/campaign/report/record_digest.h"
 
 namespace mend::campaign {
 
@@ -38,8 +42,8 @@ struct ReportSnapshot {
 };
 
 struct ReportInputs {
-  nlohmann::json summary;               // summary.json
-  std::vector<nlohmann::json> records;  // results.jsonl, one object per (trial, policy)
+  nlohmann::json summary;  // summary.json
+  RecordDigest records;    // results.jsonl (one object per (trial, policy)), digested
   // explanation kind -> graphviz SVG text; an empty string counts as absent
   std::map<std::string, std::string> failure_trees;
   // explanation kind -> DOT text, shown in a <pre> when there is no SVG of that kind

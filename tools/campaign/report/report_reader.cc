@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <map>
-#include <sstream>
+#include <string_view>
 #include <system_error>
 #include <utility>
 
@@ -56,6 +56,27 @@ std::string SummaryProblem(const json& s) {
   return "";
 }
 
+// Adds the record of the non-blank results.jsonl line `line` to `records`; "" when it is one,
+// or else what is wrong.
+std::string AddRecord(std::string_view line, RecordDigest* records) {
+  if (!JsonNestsAtMost(line)) {
+    return "not valid JSON: arrays and objects nest more than " + std::to_string(kMaxJsonDepth) +
+           " deep";
+  }
+  json record;
+  try {
+    record = json::parse(line);
+  } catch (const json::parse_error& e) {
+    return "not valid JSON: column " + std::to_string(e.byte) + ": " +
+           ParseMessage(e).substr(ParseMessage(e).find(": ") + 2);
+  }
+  if (!record.is_object()) return "a record must be a JSON object";
+  if (!Get(record, "trial").is_number_integer()) return "\"trial\" must be an integer";
+  if (!Get(record, "policy").is_string()) return "\"policy\" must be a string";
+  records->Add(record);
+  return "";
+}
+
 // the files of `dir` (sorted by name; directory order is not deterministic)
 std::vector<fs::path> SortedFiles(const fs::path& dir) {
   std::vector<fs::path> files;
@@ -92,43 +113,27 @@ bool ReadSummary(const fs::path& path, json* summary, std::string* error) {
   return problem.empty();
 }
 
-bool ReadRecords(const fs::path& path, std::vector<json>* records, std::string* error) {
-  std::string text;
-  if (!ReadFile(path, &text)) {
-    *error = path.string() + ": error: cannot read it (missing or unreadable)";
+bool ReadRecords(const fs::path& path, RecordDigest* records, std::string* error) {
+  const std::string unreadable = path.string() + ": error: cannot read it (missing or unreadable)";
+  try {
+    JsonLineReader reader(path.string(), false);
+    std::string_view line;
+    bool complete = false;
+    while (reader.NextLine(&line, &complete)) {
+      if (!complete && !line.empty() && line.back() == '\r') line.remove_suffix(1);
+      if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
+      const std::string where = path.string() + ":" + std::to_string(reader.line()) + ": error: ";
+      const std::string problem = AddRecord(line, records);
+      if (!problem.empty()) {
+        *error = where + problem;
+        return false;
+      }
+    }
+  } catch (const JsonLineError& e) {
+    *error = e.line() == 0
+                 ? unreadable
+                 : path.string() + ":" + std::to_string(e.line()) + ": error: " + e.reason();
     return false;
-  }
-  std::istringstream lines(text);
-  std::string line;
-  for (int number = 1; std::getline(lines, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    const std::string where = path.string() + ":" + std::to_string(number) + ": error: ";
-    json record;
-    if (!JsonNestsAtMost(line)) {
-      *error = where + "not valid JSON: arrays and objects nest more than " +
-               std::to_string(kMaxJsonDepth) + " deep";
-      return false;
-    }
-    try {
-      record = json::parse(line);
-    } catch (const json::parse_error& e) {
-      *error = where + "not valid JSON: column " + std::to_string(e.byte) + ": " +
-               ParseMessage(e).substr(ParseMessage(e).find(": ") + 2);
-      return false;
-    }
-    std::string problem;
-    if (!record.is_object())
-      problem = "a record must be a JSON object";
-    else if (!Get(record, "trial").is_number_integer())
-      problem = "\"trial\" must be an integer";
-    else if (!Get(record, "policy").is_string())
-      problem = "\"policy\" must be a string";
-    if (!problem.empty()) {
-      *error = where + problem;
-      return false;
-    }
-    records->push_back(std::move(record));
   }
   return true;
 }

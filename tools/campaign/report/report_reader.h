@@ -19,11 +19,11 @@ namespace mend::campaign {
 // ("PATH: error: ...") when it is missing, not JSON or of the wrong shape.
 bool ReadSummary(const std::filesystem::path& path, nlohmann::json* summary, std::string* error);
 
-// Appends the records of results.jsonl at `path`, one JSON object per non-blank line, each with
-// an integer "trial" and a string "policy". Returns false with `error` set ("PATH:LINE: error:
-// ...") at the first bad line, or when the file cannot be read.
-bool ReadRecords(const std::filesystem::path& path, std::vector<nlohmann::json>* records,
-                 std::string* error);
+// Adds the records of results.jsonl at `path` to `records`, one line at a time (JsonLineReader):
+// one JSON object per non-blank line, each with an integer "trial" and a string "policy".
+// Returns false with `error` set ("PATH:LINE: error: ...") at the first bad line (a line of
+// more than kMaxJsonLineBytes bytes included), or when the file cannot be read.
+bool ReadRecords(const std::filesystem::path& path, RecordDigest* records, std::string* error);
 
 // Reads each KIND.svg and KIND.dot in the trees/ directory `dir` (absent: nothing) into
 // in->failure_trees and in->failure_tree_dots; an unreadable file is a warning.

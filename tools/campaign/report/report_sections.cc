@@ -46,6 +46,11 @@ std::string PolicyBars(const json& summary, BarChart chart, const std::string& k
 }
 
 // "trial 4, policy mend, MOVE-HAND-TO-GRASP: the rock slipped" for the first failure of `kind`
+std::string TreeCaption(const RecordDigest& records, const std::string& kind) {
+  const std::string caption = records.Caption(kind);
+  return caption.empty() ? "no record in results.jsonl has an explanation of this kind" : caption;
+}
+
 // Whether `svg` may be put in the page as it is: no script, event handler, javascript: link or
 // embedded document (graphviz writes none). Anything else is shown as an image, where a
 // browser runs no script.
@@ -67,19 +72,6 @@ std::string TreeFigure(const std::string& svg) {
          EncodeBase64(svg) + "\"></div>\n";
 }
 
-std::string TreeCaption(const std::vector<json>& records, const std::string& kind) {
-  for (const json& r : records) {
-    for (const json& f : Get(r, "failures")) {
-      const json& e = Get(f, "explanation");
-      if (Str(e, "kind") != kind) continue;
-      std::string text = "trial " + Count(Num(r, "trial")) + ", policy " + Str(r, "policy");
-      if (!Str(f, "action").empty()) text += ", " + Str(f, "action");
-      return Str(e, "reason").empty() ? text : text + ": " + Str(e, "reason");
-    }
-  }
-  return "no record in results.jsonl has an explanation of this kind";
-}
-
 std::string SnapshotImage(const std::string& png, const std::string& view,
                           const std::string& outcome) {
   if (png.empty()) return Absent("No " + view + " snapshot of " + outcome + ".");
@@ -99,7 +91,7 @@ std::string OverviewSection(const ReportInputs& in) {
       {"trials", Count(Num(s, "trials"))},
       {"seed", Get(s, "seed").is_number() ? Get(s, "seed").dump() : "n/a"},
       {"policies", policies},
-      {"records in results.jsonl", std::to_string(in.records.size())}};
+      {"records in results.jsonl", std::to_string(in.records.records())}};
   if (Get(s, "sweep").is_object()) rows.push_back({"swept parameter", Str(Get(s, "sweep"), "key")});
   std::string body = "<table class=\"keys\">\n";
   for (const auto& row : rows) {
@@ -200,10 +192,8 @@ std::string ActionsSection(const ReportInputs& in) {
   std::string body = PolicyBars(in.summary, chart, "mean_actions", "", false);
   std::vector<std::vector<std::string>> rows;
   for (const std::string& p : Policies(in.summary)) {
-    double sum = 0, n = 0;
-    for (const json& r : in.records) {
-      if (Str(r, "policy") == p && Num(r, "info_actions")) sum += *Num(r, "info_actions"), n += 1;
-    }
+    const RecordDigest::Mean info = in.records.InfoActions(p);
+    const double sum = info.sum, n = info.count;
     const json& st = Stats(in.summary, p);
     rows.push_back({p, Fmt(Num(st, "mean_actions")),
                     n > 0 ? Fmt(sum / n) + " (" + Count(n) + " records)" : "n/a",

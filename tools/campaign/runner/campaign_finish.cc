@@ -5,6 +5,7 @@
 
 #include "render/image_io.h"
 #include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/json_lines.h"
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/pictures/failure_tree_files.h"
 #include "tools/campaign/pictures/outcome_pictures.h"
@@ -32,28 +33,36 @@ struct Replay {
   int node = -1;
 };
 
-std::vector<Replay> FirstOfEach(const std::vector<json>& records) {
-  std::map<std::string, Replay> trees, snapshots;
-  for (const json& r : records) {
-    for (const json& f : r["failures"]) {
-      const Replay base{"", false, r["trial"].get<int>(), r["policy"].get<std::string>(),
-                        f["node"].get<int>()};
-      if (f["explanation"].is_object()) {
-        const std::string kind = f["explanation"]["kind"];
-        if (!trees.count(kind))
-          trees[kind] = base, trees[kind].name = kind, trees[kind].tree = true;
+// Picks what to replay from the records, read one at a time in file order.
+class FirstOfEach {
+ public:
+  void Add(const json& r) {
+    for (const json& f : r.at("failures")) {
+      const Replay base{"", false, r.at("trial").get<int>(), r.at("policy").get<std::string>(),
+                        f.at("node").get<int>()};
+      if (f.at("explanation").is_object()) {
+        const std::string kind = f.at("explanation").at("kind");
+        if (!trees_.count(kind))
+          trees_[kind] = base, trees_[kind].name = kind, trees_[kind].tree = true;
       }
-      if (f["true_outcome"].is_string()) {
-        const std::string outcome = f["true_outcome"];
-        if (!snapshots.count(outcome)) snapshots[outcome] = base, snapshots[outcome].name = outcome;
+      if (f.at("true_outcome").is_string()) {
+        const std::string outcome = f.at("true_outcome");
+        if (!snapshots_.count(outcome))
+          snapshots_[outcome] = base, snapshots_[outcome].name = outcome;
       }
     }
   }
-  std::vector<Replay> all;
-  for (auto& [k, r] : trees) all.push_back(r);
-  for (auto& [k, r] : snapshots) all.push_back(r);
-  return all;
-}
+  // The trees by kind, then the snapshots by outcome.
+  std::vector<Replay> Replays() const {
+    std::vector<Replay> all;
+    for (const auto& [k, r] : trees_) all.push_back(r);
+    for (const auto& [k, r] : snapshots_) all.push_back(r);
+    return all;
+  }
+
+ private:
+  std::map<std::string, Replay> trees_, snapshots_;
+};
 
 // Renders the pictures when the replayed trial's failure at `node` is recorded.
 class SnapshotAtFailure : public core::ExecutiveObserver {
@@ -120,8 +129,15 @@ void RunReplays(const CampaignConfig& config, const FinishOptions& options,
 
 json FinishCampaign(const CampaignConfig& config, const FinishOptions& options,
                     const core::Knowledge& knowledge, const recovery::OutcomeModels* models) {
-  const std::vector<json> records = ReadJsonLines(options.dir + "/results.jsonl", false);
-  json summary = Summarise(config, records);
+  // one pass over results.jsonl, a record at a time: memory does not grow with the campaign
+  SummaryAccumulator summariser(config);
+  FirstOfEach replays;
+  JsonLineReader results(options.dir + "/results.jsonl", false);
+  for (json record; results.Next(&record);) {
+    summariser.Add(record);
+    replays.Add(record);
+  }
+  json summary = summariser.Finish();
   const json provenance = ReadProvenance(options.dir);
   if (provenance.is_object()) summary["provenance"] = provenance;
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
@@ -131,7 +147,7 @@ json FinishCampaign(const CampaignConfig& config, const FinishOptions& options,
   if (options.pictures) {
     fs::create_directories(options.dir + "/trees");
     fs::create_directories(options.dir + "/snapshots");
-    RunReplays(config, options, knowledge, models, FirstOfEach(records));
+    RunReplays(config, options, knowledge, models, replays.Replays());
   }
   std::string error;
   if (!WriteReport(options.dir, &error)) throw UsageError(error);

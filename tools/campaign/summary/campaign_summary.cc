@@ -1,8 +1,6 @@
 #include "tools/campaign/summary/campaign_summary.h"
 
 #include <cstdio>
-#include <map>
-#include <set>
 
 #include "tools/campaign/summary/statistics.h"
 
@@ -23,20 +21,11 @@ json RateOrNull(int count, int total) {
   return total == 0 ? json(nullptr) : json(Rate(count, total));
 }
 
-// The records of one policy, in trial order.
-std::vector<const json*> OfPolicy(const std::vector<json>& records, const std::string& policy) {
-  std::vector<const json*> out;
-  for (const json& r : records) {
-    if (r["policy"] == policy) out.push_back(&r);
-  }
-  return out;
-}
-
 // Whether a record's first failure has a true cause only a person can clear: a rock not
 // GRASPABLE or not MOVABLE, or one the grip cannot hold (tools/campaign/records/true_causes.h).
 bool NeedsAPerson(const json& record) {
-  if (record["failures"].empty()) return false;
-  for (const json& cause : record["failures"][0]["true_causes"]) {
+  if (record.at("failures").empty()) return false;
+  for (const json& cause : record.at("failures")[0].at("true_causes")) {
     const std::string c = cause;
     if (c.rfind("GRASPABLE@", 0) == 0 || c.rfind("MOVABLE@", 0) == 0 || c == "SLIDE-OUT@GRASP") {
       return true;
@@ -45,184 +34,217 @@ bool NeedsAPerson(const json& record) {
   return false;
 }
 
-json PolicySummary(const std::vector<const json*>& records) {
-  int recoverable = 0, recoverable_successes = 0;
-  int successes = 0, human_aid = 0, false_success = 0, failed = 0;
-  int diagnoses = 0, correct = 0, unknown_cause = 0, failures = 0, moa_runs = 0, moa_right = 0,
-      moa_unscored = 0;
-  double actions = 0, vision = 0, info = 0, sim_time = 0;
-  std::map<std::string, int> statuses;
-  for (const json* r : records) {
-    successes += (*r)["success"].get<bool>();
-    false_success += (*r)["false_success"].get<bool>();
-    ++statuses[(*r)["status"].get<std::string>()];
-    human_aid += (*r)["status"] == "human_aid";
-    actions += (*r)["actions"].get<double>();
-    vision += (*r)["vision_calls"].get<double>();
-    info += (*r)["info_actions"].get<double>();
-    sim_time += (*r)["sim_time_s"].get<double>();
-    failed += !(*r)["failures"].empty();
-    if (!NeedsAPerson(*r)) {
-      ++recoverable;
-      recoverable_successes += (*r)["success"].get<bool>();
-    }
-    for (const json& f : (*r)["failures"]) {
-      ++failures;
-      if (f["diagnosis_correct"].is_boolean()) {
-        ++diagnoses;
-        correct += f["diagnosis_correct"].get<bool>();
-        unknown_cause += f["true_causes"].empty();
-      }
-      if (f["identified_outcome"].is_string()) {
-        if (f["true_outcome"].is_string()) {
-          ++moa_runs;
-          moa_right += f["identified_outcome"] == f["true_outcome"];
-        } else {
-          ++moa_unscored;
-        }
-      }
-    }
-  }
-  const int n = static_cast<int>(records.size());
-  const double denominator = n == 0 ? 1 : n;
-  return {{"trials", n},
-          {"successes", successes},
-          {"success_rate", Rate(successes, n)},
-          {"success_ci", Ci(WilsonInterval(successes, n))},
-          {"human_aid_rate", Rate(human_aid, n)},
-          {"trials_without_constraint", recoverable},
-          {"success_rate_without_constraint", Rate(recoverable_successes, recoverable)},
-          {"success_ci_without_constraint", Ci(WilsonInterval(recoverable_successes, recoverable))},
-          {"false_success_rate", Rate(false_success, n)},
-          {"false_successes", false_success},
-          {"failed_trials", failed},
-          {"failures", failures},
-          {"diagnoses", diagnoses},
-          {"diagnoses_correct", correct},
-          {"diagnoses_without_known_cause", unknown_cause},
-          {"diagnosis_accuracy", RateOrNull(correct, diagnoses)},
-          {"moa_runs", moa_runs},
-          {"moa_correct", moa_right},
-          {"moa_runs_unlabelled", moa_unscored},
-          {"moa_accuracy", RateOrNull(moa_right, moa_runs)},
-          {"mean_actions", actions / denominator},
-          {"mean_vision_calls", vision / denominator},
-          {"mean_info_actions", info / denominator},
-          {"mean_sim_time_s", sim_time / denominator},
-          {"status_counts", statuses}};
-}
-
-json Paired(const std::vector<const json*>& a, const std::vector<const json*>& b) {
-  std::vector<bool> sa, sb;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    sa.push_back((*a[i])["success"].get<bool>());
-    sb.push_back((*b[i])["success"].get<bool>());
-  }
-  const PairedComparison c = ComparePairedOutcomes(sa, sb);
-  return {{"difference", c.difference}, {"difference_ci", Ci(c.difference_ci)},
-          {"mcnemar_p", c.mcnemar_p},   {"both", c.both},
-          {"a_only", c.a_only},         {"b_only", c.b_only},
-          {"neither", c.neither}};
-}
-
-// The confusion of MOA's identified outcome against the labeller's, over `records`.
-json Confusion(const std::vector<const json*>& records, const std::string& policy) {
-  std::set<std::string> labels;
-  std::map<std::string, std::map<std::string, int>> counts;
-  for (const json* r : records) {
-    for (const json& f : (*r)["failures"]) {
-      if (!f["identified_outcome"].is_string() || !f["true_outcome"].is_string()) continue;
-      const std::string truth = f["true_outcome"], identified = f["identified_outcome"];
-      labels.insert(truth);
-      labels.insert(identified);
-      ++counts[truth][identified];
-    }
-  }
-  return {{"policy", policy}, {"labels", labels}, {"counts", counts}};
-}
-
-// Per trial, the first failure's true outcome and causes (the same under every policy: the
-// policies are paired up to it), from the records of `policy`.
-void FirstFailures(const std::vector<const json*>& records, json* summary) {
-  std::map<std::string, int> outcomes, causes, triggers;
-  int none = 0;
-  for (const json* r : records) {
-    if ((*r)["failures"].empty()) {
-      ++none;
-      continue;
-    }
-    const json& first = (*r)["failures"][0];
-    if (first["true_outcome"].is_string()) ++outcomes[first["true_outcome"].get<std::string>()];
-    ++triggers[first["action"].get<std::string>() + ": " + first["trigger"].get<std::string>()];
-    if (first["true_causes"].empty()) ++causes["(none known)"];
-    for (const json& c : first["true_causes"]) ++causes[c.get<std::string>()];
-  }
-  (*summary)["outcome_frequencies"] = outcomes;
-  (*summary)["first_failure_causes"] = causes;
-  (*summary)["first_failure_triggers"] = triggers;
-  (*summary)["trials_without_failure"] = none;
-}
-
-json SweepSummary(const CampaignConfig& config, const std::vector<json>& records) {
-  const Sweep& sweep = *config.sweep;
-  json per_policy = json::object();
-  for (const std::string& policy : config.policies) {
-    json points = json::array();
-    for (size_t v = 0; v < sweep.values.size(); ++v) {
-      int n = 0, s = 0;
-      for (const json* r : OfPolicy(records, policy)) {
-        if ((*r)["trial"].get<size_t>() % sweep.values.size() != v) continue;
-        ++n;
-        s += (*r)["success"].get<bool>();
-      }
-      points.push_back({{"value", sweep.values[v]},
-                        {"trials", n},
-                        {"successes", s},
-                        {"success_rate", Rate(s, n)},
-                        {"success_ci", Ci(WilsonInterval(s, n))}});
-    }
-    per_policy[policy] = points;
-  }
-  return {{"key", sweep.key}, {"values", sweep.values}, {"per_policy", per_policy}};
+json Paired(const PairedComparison& c, const std::string& a, const std::string& b) {
+  return {{"difference", c.difference},
+          {"difference_ci", Ci(c.difference_ci)},
+          {"mcnemar_p", c.mcnemar_p},
+          {"both", c.both},
+          {"a_only", c.a_only},
+          {"b_only", c.b_only},
+          {"neither", c.neither},
+          {"a", a},
+          {"b", b}};
 }
 
 }  // namespace
 
-json Summarise(const CampaignConfig& config, const std::vector<json>& records) {
+SummaryAccumulator::SummaryAccumulator(const CampaignConfig& config) : config_(config) {
+  const std::size_t sweep_values = config_.sweep ? config_.sweep->values.size() : 0;
+  for (const std::string& policy : config_.policies) {
+    per_policy_[policy].sweep.assign(sweep_values, {0, 0});
+  }
+  const std::size_t n = config_.policies.size();
+  pairs_.resize(n * (n - (n > 0)) / 2);
+  if (!config_.policies.empty()) moa_policy_ = config_.policies.front();
+  for (const std::string& p : config_.policies) {
+    if (p == "mend" || (p == "moa" && moa_policy_ != "mend")) moa_policy_ = p;
+  }
+}
+
+void SummaryAccumulator::Add(const json& record) {
+  ++records_;
+  const int trial = record.at("trial").get<int>();
+  if (trial_ != trial) {
+    PairCurrentTrial(&pairs_);
+    trial_success_.clear();
+    trial_ = trial;
+    ++trials_;
+  }
+  const auto policy = record.find("policy");
+  if (policy == record.end() || !policy->is_string()) return;
+  const std::string& name = policy->get_ref<const std::string&>();
+  const auto totals = per_policy_.find(name);
+  if (totals == per_policy_.end()) return;  // not a policy of the config
+  AddToPolicy(record, &totals->second);
+  trial_success_.emplace(name, record.at("success").get<bool>());
+  if (name == moa_policy_) AddToConfusion(record);
+  if (name == config_.policies.front()) AddFirstFailure(record);
+}
+
+void SummaryAccumulator::AddToPolicy(const json& r, PolicyTotals* t) const {
+  ++t->records;
+  t->successes += r.at("success").get<bool>();
+  t->false_success += r.at("false_success").get<bool>();
+  ++t->statuses[r.at("status").get<std::string>()];
+  t->human_aid += r.at("status") == "human_aid";
+  t->actions += r.at("actions").get<double>();
+  t->vision += r.at("vision_calls").get<double>();
+  t->info += r.at("info_actions").get<double>();
+  t->sim_time += r.at("sim_time_s").get<double>();
+  t->failed += !r.at("failures").empty();
+  if (!NeedsAPerson(r)) {
+    ++t->recoverable;
+    t->recoverable_successes += r.at("success").get<bool>();
+  }
+  for (const json& f : r.at("failures")) {
+    ++t->failures;
+    if (f.at("diagnosis_correct").is_boolean()) {
+      ++t->diagnoses;
+      t->correct += f.at("diagnosis_correct").get<bool>();
+      t->unknown_cause += f.at("true_causes").empty();
+    }
+    if (f.at("identified_outcome").is_string()) {
+      if (f.at("true_outcome").is_string()) {
+        ++t->moa_runs;
+        t->moa_right += f.at("identified_outcome") == f.at("true_outcome");
+      } else {
+        ++t->moa_unscored;
+      }
+    }
+  }
+  if (!t->sweep.empty()) {
+    std::pair<int, int>& point = t->sweep[r.at("trial").get<std::size_t>() % t->sweep.size()];
+    ++point.first;
+    point.second += r.at("success").get<bool>();
+  }
+}
+
+// The confusion of MOA's identified outcome against the labeller's.
+void SummaryAccumulator::AddToConfusion(const json& r) {
+  for (const json& f : r.at("failures")) {
+    if (!f.at("identified_outcome").is_string() || !f.at("true_outcome").is_string()) continue;
+    const std::string truth = f.at("true_outcome"), identified = f.at("identified_outcome");
+    labels_.insert(truth);
+    labels_.insert(identified);
+    ++confusion_[truth][identified];
+  }
+}
+
+// The trial's first failure: its true outcome and causes (the same under every policy: the
+// policies are paired up to it).
+void SummaryAccumulator::AddFirstFailure(const json& r) {
+  if (r.at("failures").empty()) {
+    ++without_failure_;
+    return;
+  }
+  const json& first = r.at("failures")[0];
+  if (first.at("true_outcome").is_string())
+    ++outcomes_[first.at("true_outcome").get<std::string>()];
+  ++triggers_[first.at("action").get<std::string>() + ": " +
+              first.at("trigger").get<std::string>()];
+  if (first.at("true_causes").empty()) ++causes_["(none known)"];
+  for (const json& c : first.at("true_causes")) ++causes_[c.get<std::string>()];
+}
+
+void SummaryAccumulator::PairCurrentTrial(std::vector<PairTable>* tables) const {
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < config_.policies.size(); ++j) {
+    const auto a = trial_success_.find(config_.policies[j]);
+    for (std::size_t i = 0; i < j; ++i, ++k) {
+      const auto b = trial_success_.find(config_.policies[i]);
+      if (a == trial_success_.end() || b == trial_success_.end()) continue;
+      PairTable& t = (*tables)[k];
+      ++(a->second ? (b->second ? t.both : t.a_only) : (b->second ? t.b_only : t.neither));
+    }
+  }
+}
+
+json SummaryAccumulator::Finish() const {
   json summary;
   summary["config"] = "config.toml";  // the effective config, beside the summary
-  summary["name"] = config.name;
-  summary["seed"] = config.seed;
-  summary["policies"] = config.policies;
-  summary["records"] = records.size();
-  std::set<int> trials;
-  for (const json& r : records) trials.insert(r["trial"].get<int>());
-  summary["trials"] = trials.size();
+  summary["name"] = config_.name;
+  summary["seed"] = config_.seed;
+  summary["policies"] = config_.policies;
+  summary["records"] = records_;
+  summary["trials"] = trials_;
   json per_policy = json::object();
-  for (const std::string& policy : config.policies) {
-    per_policy[policy] = PolicySummary(OfPolicy(records, policy));
+  for (const std::string& policy : config_.policies) {
+    const PolicyTotals& t = per_policy_.at(policy);
+    const int n = t.records;
+    const double denominator = n == 0 ? 1 : n;
+    per_policy[policy] = {
+        {"trials", n},
+        {"successes", t.successes},
+        {"success_rate", Rate(t.successes, n)},
+        {"success_ci", Ci(WilsonInterval(t.successes, n))},
+        {"human_aid_rate", Rate(t.human_aid, n)},
+        {"trials_without_constraint", t.recoverable},
+        {"success_rate_without_constraint", Rate(t.recoverable_successes, t.recoverable)},
+        {"success_ci_without_constraint",
+         Ci(WilsonInterval(t.recoverable_successes, t.recoverable))},
+        {"false_success_rate", Rate(t.false_success, n)},
+        {"false_successes", t.false_success},
+        {"failed_trials", t.failed},
+        {"failures", t.failures},
+        {"diagnoses", t.diagnoses},
+        {"diagnoses_correct", t.correct},
+        {"diagnoses_without_known_cause", t.unknown_cause},
+        {"diagnosis_accuracy", RateOrNull(t.correct, t.diagnoses)},
+        {"moa_runs", t.moa_runs},
+        {"moa_correct", t.moa_right},
+        {"moa_runs_unlabelled", t.moa_unscored},
+        {"moa_accuracy", RateOrNull(t.moa_right, t.moa_runs)},
+        {"mean_actions", t.actions / denominator},
+        {"mean_vision_calls", t.vision / denominator},
+        {"mean_info_actions", t.info / denominator},
+        {"mean_sim_time_s", t.sim_time / denominator},
+        {"status_counts", t.statuses}};
   }
   summary["per_policy"] = per_policy;
+  std::vector<PairTable> tables = pairs_;
+  PairCurrentTrial(&tables);
   json paired = json::object();
-  for (size_t j = 0; j < config.policies.size(); ++j) {
-    for (size_t i = 0; i < j; ++i) {
-      const std::string& a = config.policies[j];
-      const std::string& b = config.policies[i];
-      json pair = Paired(OfPolicy(records, a), OfPolicy(records, b));
-      pair["a"] = a;
-      pair["b"] = b;
-      paired[a + "_vs_" + b] = pair;
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < config_.policies.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i, ++k) {
+      const std::string& a = config_.policies[j];
+      const std::string& b = config_.policies[i];
+      const PairTable& t = tables[k];
+      paired[a + "_vs_" + b] = Paired(ComparePaired(t.both, t.a_only, t.b_only, t.neither), a, b);
     }
   }
   summary["paired"] = paired;
-  std::string moa_policy = config.policies.front();
-  for (const std::string& p : config.policies) {
-    if (p == "mend" || (p == "moa" && moa_policy != "mend")) moa_policy = p;
+  summary["moa_confusion"] = {{"policy", moa_policy_}, {"labels", labels_}, {"counts", confusion_}};
+  summary["outcome_frequencies"] = outcomes_;
+  summary["first_failure_causes"] = causes_;
+  summary["first_failure_triggers"] = triggers_;
+  summary["trials_without_failure"] = without_failure_;
+  if (config_.sweep) {
+    const Sweep& sweep = *config_.sweep;
+    json sweep_per_policy = json::object();
+    for (const std::string& policy : config_.policies) {
+      json points = json::array();
+      const PolicyTotals& t = per_policy_.at(policy);
+      for (std::size_t v = 0; v < sweep.values.size(); ++v) {
+        const auto [n, s] = t.sweep[v];
+        points.push_back({{"value", sweep.values[v]},
+                          {"trials", n},
+                          {"successes", s},
+                          {"success_rate", Rate(s, n)},
+                          {"success_ci", Ci(WilsonInterval(s, n))}});
+      }
+      sweep_per_policy[policy] = points;
+    }
+    summary["sweep"] = {
+        {"key", sweep.key}, {"values", sweep.values}, {"per_policy", sweep_per_policy}};
   }
-  summary["moa_confusion"] = Confusion(OfPolicy(records, moa_policy), moa_policy);
-  FirstFailures(OfPolicy(records, config.policies.front()), &summary);
-  if (config.sweep) summary["sweep"] = SweepSummary(config, records);
   return summary;
+}
+
+json Summarise(const CampaignConfig& config, const std::vector<json>& records) {
+  SummaryAccumulator summary(config);
+  for (const json& record : records) summary.Add(record);
+  return summary.Finish();
 }
 
 std::string SummaryTable(const json& summary) {

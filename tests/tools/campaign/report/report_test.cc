@@ -391,13 +391,45 @@ TEST(ReportTest, OddShapesReadAsNotAvailable) {
                 {"per_policy", {{"mend", {{"success_rate", "high"}, {"status_counts", 3}}}}},
                 {"moa_confusion", {{"labels", 4}, {"counts", {{"A", 2}}}}},
                 {"sweep", {{"per_policy", {{"mend", 5}}}}}};
-  in.records = {json(3), json{{"failures", 7}}};
+  in.records.Add(json(3));
+  in.records.Add(json{{"failures", 7}});
   in.failure_trees["kind"] = "no svg here";
   std::string html;
   ASSERT_NO_THROW(html = BuildReportHtml(in));
   EXPECT_THAT(html, HasSubstr("<td>mend</td><td class=\"num\">n/a</td>"));
   EXPECT_THAT(html, HasSubstr("The SVG of this tree holds no &lt;svg&gt; element."));
   ASSERT_NO_THROW(BuildReportHtml(ReportInputs{}));
+}
+
+TEST(ReportTest, RecordsAreDigestedOneAtATime) {
+  RecordDigest digest;
+  const json failure = {{"action", "GRASP"},
+                        {"explanation", {{"kind", "SLIDE-OUT@GRASP"}, {"reason", "it slid"}}}};
+  digest.Add({{"trial", 2}, {"policy", "mend"}, {"info_actions", 3}, {"failures", {failure}}});
+  digest.Add({{"trial", 3}, {"policy", "mend"}, {"info_actions", 1}, {"failures", {failure}}});
+  digest.Add({{"trial", 3}, {"policy", "none"}, {"failures", json::array()}});
+  EXPECT_EQ(digest.records(), 3u);
+  EXPECT_EQ(digest.InfoActions("mend").sum, 4);
+  EXPECT_EQ(digest.InfoActions("mend").count, 2);
+  EXPECT_EQ(digest.InfoActions("none").count, 0);  // no number there
+  EXPECT_EQ(digest.Caption("SLIDE-OUT@GRASP"),
+            "trial 2, policy mend, GRASP: it slid");  // the first
+  EXPECT_EQ(digest.Caption("COLLISION@LIFT"), "");
+}
+
+TEST(ReportTest, ALastLineWithoutItsNewlineIsARecordAndBlankLinesAreSkipped) {
+  const std::string dir = TestDir("no_newline");
+  WriteText(dir + "/summary.json", Summary().dump());
+  WriteText(
+      dir + "/results.jsonl",
+      "\xef\xbb\xbf{\"trial\":0,\"policy\":\"none\"}\r\n \t\n{\"trial\":1,\"policy\":\"none\"}");
+  ReportInputs in;
+  std::string error;
+  ASSERT_TRUE(ReadReportInputs(dir, &in, &error)) << error;
+  EXPECT_EQ(in.records.records(), 2u);
+  WriteText(dir + "/results.jsonl", "{\"trial\":0,\"policy\":\"none\"}\n{\"trial\":1,");
+  EXPECT_THAT(WriteReportError(dir),
+              HasSubstr(dir + "/results.jsonl:2: error: not valid JSON: column "));
 }
 
 TEST(ReportTest, SameDirectoryGivesTheSameBytes) {
