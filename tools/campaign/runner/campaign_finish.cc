@@ -134,14 +134,14 @@ json FinishCampaign(const CampaignConfig& config, const FinishOptions& options,
   SummaryAccumulator summariser(config);
   FirstOfEach replays;
   JsonLineReader results(options.dir + "/results.jsonl", false);
-  for (json record; results.Next(&record);) {
+  long long held = 0;
+  for (json record; results.Next(&record); ++held) {
     summariser.Add(record);
     replays.Add(record);
   }
   json summary = summariser.Finish();
   const json provenance = ReadProvenance(options.dir);
   if (provenance.is_object()) summary["provenance"] = provenance;
-  const long long held = static_cast<long long>(records.size());
   if (held < options.expected_records) {
     summary["incomplete"] = {{"records", held}, {"expected", options.expected_records}};
   }
