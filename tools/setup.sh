@@ -41,7 +41,7 @@ packages=(
   libosmesa6-dev libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  graphviz chromium slurm-wlm munge
+  graphviz chromium slurm-wlm munge time
   clang libclang-rt-14-dev
 )
 

@@ -28,6 +28,10 @@ while (($#)); do
   esac
   shift 2
 done
+[[ -x /usr/bin/time ]] || {
+  echo "$0: /usr/bin/time is missing (the Debian package time; tools/setup.sh installs it)" >&2
+  exit 2
+}
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
 if [[ $dir/ == "$root"/* ]]; then
