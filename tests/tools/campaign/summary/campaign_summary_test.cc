@@ -33,7 +33,7 @@ json Record(int trial, const std::string& policy, bool success, json failures = 
 json Failure(const std::string& outcome, const std::string& cause) {
   return {{"action", "GRASP"},
           {"trigger", "SATURATION"},
-          {"true_causes", {cause}},
+          {"true_causes", json::array({cause})},
           {"diagnosis_correct", nullptr},
           {"identified_outcome", outcome},
           {"true_outcome", outcome}};
@@ -63,7 +63,8 @@ TEST(CampaignSummaryTest, TheSummaryOfRealRecordsIsUnchangedToTheByte) {
 
 TEST(CampaignSummaryTest, CountsAndMeansPerPolicy) {
   SummaryAccumulator summary(Config({"none", "mend"}));
-  summary.Add(Record(0, "none", false, {Failure("IN-GRASP", "SERVO-ERROR@GRASP")}));
+  // json::array: a one-element brace list is an array under GCC but the element under Clang
+  summary.Add(Record(0, "none", false, json::array({Failure("IN-GRASP", "SERVO-ERROR@GRASP")})));
   summary.Add(Record(0, "mend", true));
   summary.Add(Record(1, "none", true));
   summary.Add(Record(1, "mend", true));
