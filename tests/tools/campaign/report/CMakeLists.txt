@@ -1,2 +1,5 @@
 mend_add_test(tools_report_test SOURCES report_test.cc LIBS mend_campaign_report)
+target_include_directories(tools_report_test PRIVATE ${PROJECT_SOURCE_DIR})
+mend_add_test(tools_report_browser_test SOURCES report_browser_test.cc LIBS mend_campaign_report)
+target_include_directories(tools_report_browser_test PRIVATE ${PROJECT_SOURCE_DIR})
 mend_add_test(tools_svg_chart_test SOURCES svg_chart_test.cc LIBS mend_campaign_report)
