@@ -305,10 +305,10 @@ struct ShardInput {
   std::string dir;
   int index = 0, count = 1;
   std::unique_ptr<JsonLineReader> reader;
-  json head;              // the record read last, not yet merged
-  std::int64_t key = -1;  // its position in the unsharded order: trial * policies + policy
-  std::int64_t read = 0;  // records read
-  std::int64_t size = 0;  // records the shard should hold
+  json head;                    // the record read last, not yet merged
+  std::int64_t key = -1;        // its position in the unsharded order: trial * policies + policy
+  std::int64_t read = 0;        // records read
+  ShardPlan plan{0, {}, 0, 1};  // its items (set once its index and count are known)
 };
 
 // The shard "I/N" of `dir` (shard.txt; an unsharded run is 0/1).
@@ -342,11 +342,10 @@ class Merger {
   bool Advance(ShardInput* s) {
     const std::int64_t previous = s->key;
     if (!s->reader->Next(&s->head)) {
-      if (!allow_partial_ && s->read < s->size) {
-        const WorkItem missing =
-            ShardPlan(config_.trials, config_.policies, s->index, s->count).At(int(s->read));
+      if (!allow_partial_ && s->read < s->plan.size()) {
+        const WorkItem missing = s->plan.At(int(s->read));
         throw UsageError("--merge: " + s->reader->path() + " holds " + std::to_string(s->read) +
-                         " of the shard's " + std::to_string(s->size) + " records (" +
+                         " of the shard's " + std::to_string(s->plan.size()) + " records (" +
                          ItemName(missing) +
                          " is missing): resume the shard, or merge it with --allow-partial");
       }
@@ -370,8 +369,7 @@ class Merger {
                        (s->key == previous ? " comes twice" : " is out of (trial, policy) order"));
     }
     if (!allow_partial_) {
-      const WorkItem expected =
-          ShardPlan(config_.trials, config_.policies, s->index, s->count).At(int(s->read));
+      const WorkItem expected = s->plan.At(int(s->read));
       if (expected.trial != trial || expected.policy != s->head["policy"]) {
         throw UsageError(where + "expected " + ItemName(expected) + ", found " + ItemName(s->head) +
                          " (" + ItemName(expected) +
@@ -477,8 +475,7 @@ MergeResult MergeShards(const std::vector<std::string>& dirs, const std::string&
       throw UsageError("--merge: " + dir + " and " + it->second + " are both shard " +
                        std::to_string(s.index) + "/" + std::to_string(s.count));
     }
-    s.size = ShardPlan(config.trials, config.policies, s.index, s.count).size();
-    result.expected += s.size;
+    s.plan = ShardPlan(config.trials, config.policies, s.index, s.count);
     shards.push_back(std::move(s));
   }
   const int count = shards.front().count;
