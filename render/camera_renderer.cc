@@ -38,10 +38,13 @@ CameraRenderer::CameraRenderer(const mjModel* model, const RenderOptions& option
   // sensors are not scenery: the rangefinder's ray would show in the images
   impl_->option.flags[mjVIS_RANGEFINDER] = 0;
   mjv_makeScene(model, &impl_->scene, 2000);
-  if (options.multisamples >= 0 && options.multisamples != model->vis.quality.offsamples) {
+  const bool samples_differ =
+      options.multisamples >= 0 && options.multisamples != model->vis.quality.offsamples;
+  if (samples_differ || !options.shadows) {
     // the sample count is fixed when the off-screen buffer is made (no resize in 2.2.2)
     mjModel* copy = mj_copyModel(nullptr, model);
-    copy->vis.quality.offsamples = options.multisamples;
+    if (samples_differ) copy->vis.quality.offsamples = options.multisamples;
+    if (!options.shadows) copy->vis.quality.shadowsize = 0;
     mjr_makeContext(copy, &impl_->context, mjFONTSCALE_100);
     mj_deleteModel(copy);
   } else {
@@ -54,7 +57,7 @@ CameraRenderer::CameraRenderer(const mjModel* model, const RenderOptions& option
   }
   // with OSMesa the current buffer starts as the window buffer (platform.md)
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
-  set_shadows(options.shadows);
+  impl_->scene.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
 }
 
 CameraRenderer::~CameraRenderer() {
@@ -73,6 +76,9 @@ bool CameraRenderer::Rebind(const mjModel* model) {
 }
 
 void CameraRenderer::set_shadows(bool on) {
+  if (on && impl_->context.shadowFBO == 0) {
+    throw RenderError("this renderer was made without shadows: it has no shadow map");
+  }
   options_.shadows = on;
   impl_->scene.flags[mjRND_SHADOW] = on ? 1 : 0;
 }

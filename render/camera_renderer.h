@@ -48,7 +48,9 @@ struct FrameOptions {
 // How images are rendered. Both settings cost speed; anti-aliasing also blurs depth at
 // edges by up to 7 mm (platform.md), so the EYE keeps it off.
 struct RenderOptions {
-  bool shadows = false;   // the lights' shadow maps (about 3x slower per image)
+  // the lights' shadow maps (about 3x slower per image); a renderer made without them has
+  // no shadow map (16 MB at the scenes' shadowsize of 2048, and its making time)
+  bool shadows = false;
   int multisamples = -1;  // MSAA samples of the off-screen buffer; -1: the model's offsamples
 };
 
@@ -77,7 +79,8 @@ class CameraRenderer {
   // has another structure. Saves the 0.1 s of making a context per trial.
   bool Rebind(const mjModel* model);
 
-  // Turns the shadows on or off for the following renders.
+  // Turns the shadows on or off for the following renders. Throws RenderError for on when
+  // the renderer was made without shadows (it has no shadow map).
   void set_shadows(bool on);
 
   const RenderOptions& options() const { return options_; }

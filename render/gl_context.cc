@@ -3,8 +3,8 @@
 #include <GL/gl.h>
 
 #include <cstdlib>
-#include <opencv2/core/utility.hpp>
 #include <mutex>
+#include <opencv2/core/utility.hpp>
 #include <vector>
 
 #if defined(MEND_GL_OSMESA)
@@ -20,20 +20,23 @@ namespace mend::render {
 
 namespace {
 
-// One llvmpipe rasterizer thread per context, unless the user chose otherwise: the campaign's
-// worker threads are the parallelism, and llvmpipe's own threads (as many as cores, per
-// context) oversubscribe the machine. Measured on 2 cores: --jobs 2 gave 1.48x the
-// throughput of --jobs 1 with llvmpipe's threads, 1.82x without (bench/campaign).
+// No llvmpipe rasterizer thread, unless the user chose otherwise: each context rasterizes in
+// the thread that draws, and the campaign's worker threads are the parallelism. llvmpipe's own
+// threads (as many as cores) oversubscribe the machine, and are the process's, not a
+// context's: with LP_NUM_THREADS=1 every worker's images queued for one shared rasterizer
+// thread (perf sched: one llvmpipe-0 thread, 0.8 s of a 40-trial run). Measured on 2 cores
+// (bench/campaign, 40 trials): --jobs 2 gave 1.48x the throughput of --jobs 1 with llvmpipe's
+// threads, 1.70x with one, 1.78x with none. The images are the same bytes either way.
 // OpenCV likewise runs in the calling thread only: its parallel_for_ treats a call made while
 // another thread is inside one as nested and runs it whole, so with several workers how an
 // image is split into stripes (connected components, for one, are labelled per stripe and then
 // merged) would depend on timing and on the machine's core count, and so might LOCATE's answer.
 // Once per process, before the first context (every thread makes one before its first image):
 // the other threads wait here for it.
-void OneRasterizerThread() {
+void RasterizeInTheDrawingThread() {
   static std::once_flag once;
   std::call_once(once, [] {
-    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     cv::setNumThreads(1);
   });
 }
@@ -52,7 +55,7 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
-  OneRasterizerThread();
+  RasterizeInTheDrawingThread();
   impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (impl_->context == nullptr) throw RenderError("OSMesa: cannot create a GL context");
   constexpr int kSize = 16;
@@ -91,7 +94,7 @@ std::string EglError(const char* what) {
 }  // namespace
 
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
-  OneRasterizerThread();
+  RasterizeInTheDrawingThread();
   // a plain eglGetDisplay fails without a display (0x3001): ask for Mesa's surfaceless one
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));

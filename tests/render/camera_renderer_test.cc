@@ -83,5 +83,30 @@ TEST_F(CameraRendererTest, RejectsImagesLargerThanTheOffscreenBuffer) {
   }
 }
 
+// A renderer made without shadows has no shadow map: it renders, and refuses to turn them on;
+// one made with shadows turns them off and on again, and its flat image is the other's.
+TEST_F(CameraRendererTest, ShadowsNeedARendererMadeWithThem) {
+  sim::World world(std::string(MEND_TEST_DATA_DIR) + "/mjcf/pickup.xml");
+  const int camera = world.index().eye_left;
+  CameraRenderer flat(world.model(), {.shadows = false, .multisamples = 0});
+  const CameraImage flat_image = flat.Render(world.data(), camera, 160, 120);
+  try {
+    flat.set_shadows(true);
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("made without shadows"));
+  }
+  EXPECT_FALSE(flat.options().shadows);
+  EXPECT_EQ(flat.Render(world.data(), camera, 160, 120).rgb, flat_image.rgb);
+
+  CameraRenderer shadowed(world.model(), {.shadows = true, .multisamples = 0});
+  const CameraImage with_shadows = shadowed.Render(world.data(), camera, 160, 120);
+  shadowed.set_shadows(false);
+  EXPECT_EQ(shadowed.Render(world.data(), camera, 160, 120).rgb, flat_image.rgb);
+  shadowed.set_shadows(true);
+  EXPECT_EQ(shadowed.Render(world.data(), camera, 160, 120).rgb, with_shadows.rgb);
+  EXPECT_NE(with_shadows.rgb, flat_image.rgb);
+}
+
 }  // namespace
 }  // namespace mend::render
