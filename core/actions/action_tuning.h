@@ -14,11 +14,19 @@ struct ActionTuning {
   double touch_threshold = 0.2;
   // Fingers this close together have closed on nothing (m).
   double closed_separation = 0.004;
+  // GRASP's IN-HAND: the fingers stop no more than this narrower than the object's believed
+  // width (m); closer, they hold an edge or a corner, or nothing (a touch of 0.8 N on a 37 mm
+  // rock with the fingers 8 mm apart). The EYE's p95 width error is 5-13 mm on the rocks of
+  // render/README.md.
+  double in_hand_width_tolerance = 0.015;
   // WITHIN-GRASP position check (3.3): hand to grasp point across the sliding vector and
   // vertically (m); along the sliding vector the fingers' free play is the limit.
   double within_grasp_tolerance = 0.02;
-  // The grasp point is at least this above the object's support level (m).
-  double grasp_above_support = 0.012;
+  // The grasp point is high enough that the fingertips (fingertip_beyond_grasp below it) stay
+  // at least this above the object's believed support level (m): lower, they are commanded
+  // into the ground, press on it, and close on the rock on the way up. 10 mm is about
+  // LOCATE's p95 height error on the scene's rock (render/README.md).
+  double fingertip_above_support = 0.01;
   // MOVE-HAND-TO-GRASP's via point: the hand this far above the object's top before it
   // descends (m) (3.4.1 1c).
   double approach_height = 0.08;
@@ -39,10 +47,12 @@ struct ActionTuning {
   double place_clearance = 0.002;
 
   // FRA-ROUTINE tests (thesis 4.5, Fig 4.4; core/actions/fra_tests.h).
-  // NEAR-DESTINATION: the hand (from the potentiometers) within this of the grasp frame that
-  // MOVE-HAND-TO-GRASP computes from belief (m). A hand that bumped onto the rock stops about
-  // half the rock's height plus the fingertip length above that frame.
-  double near_destination_tolerance = 0.07;
+  // NEAR-DESTINATION (4.6.2, "the hand is near the object to be grasped"): the fingertips
+  // (from the potentiometers) within this of the object's believed extent (m). A hand that
+  // bumped onto the rock has its fingertips on the rock's top, off the believed top by the
+  // EYE's height error; one stopped by an obstacle on its way is off by the rest of the way.
+  // (Against the grasp frame, a hand resting on a 10 cm rock stopped 75 mm from it.)
+  double near_destination_tolerance = 0.04;
   // NEAR-DESTINATION's orientation part: the approach vector (where the fingers point) within
   // this of the planned one (rad). A hand that ran into something on the way is knocked
   // askew; a servo error of the hand roll turns it about the approach vector and keeps it.

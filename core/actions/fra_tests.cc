@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/actions/grasp_geometry.h"
+
 namespace mend::core {
 
 FailureReasonRef Reason(FailureKind kind, std::string name, std::vector<std::string> args) {
@@ -90,8 +92,9 @@ std::string DescribePesv(const ArmFeedback& feedback) {
 }
 
 bool NearDestination(const ArmFeedback& feedback, const HandFrame& destination,
-                     const ActionTuning& tuning) {
-  return Norm(feedback.hand.position - destination.position) <= tuning.near_destination_tolerance &&
+                     const ObjectDescriptor& object, const ActionTuning& tuning) {
+  return DistanceFromObject(Fingertips(feedback.hand, tuning), object) <=
+             tuning.near_destination_tolerance &&
          ApproachTilt(destination, feedback.hand) <= tuning.near_destination_tilt_tolerance;
 }
 

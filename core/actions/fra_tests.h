@@ -11,6 +11,7 @@
 #include "core/actions/action_tuning.h"
 #include "core/operative/hand_frame.h"
 #include "core/operative/vec3.h"
+#include "core/world/descriptors.h"
 
 namespace mend::core {
 
@@ -67,11 +68,12 @@ bool Pesv(const ArmFeedback& feedback, const ActionTuning& tuning);
 // behind PESV, for a rationale.
 std::string DescribePesv(const ArmFeedback& feedback);
 
-// NEAR-DESTINATION: the hand within tuning.near_destination_tolerance of `destination`'s
-// position and its approach vector within tuning.near_destination_tilt_tolerance of
-// `destination`'s.
+// NEAR-DESTINATION (4.6.2: "verifying that the hand is near the object to be grasped"): the
+// fingertips within tuning.near_destination_tolerance of the object's believed extent
+// (DistanceFromObject), and the approach vector within tuning.near_destination_tilt_tolerance
+// of `destination`'s (the grasp frame).
 bool NearDestination(const ArmFeedback& feedback, const HandFrame& destination,
-                     const ActionTuning& tuning);
+                     const ObjectDescriptor& object, const ActionTuning& tuning);
 
 // A touch sensor reading above tuning.touch_threshold.
 bool TouchFelt(const ArmFeedback& feedback, const ActionTuning& tuning);

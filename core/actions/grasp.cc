@@ -16,10 +16,11 @@ class Grasp : public ActionRoutines {
     return {{Primitive::Grasp()}, std::nullopt};
   }
 
-  // FINISH-UP: with a touch and the fingers not fully closed, the object is IN-HAND:
-  // ABSTRACT-LOCATION and GRASP-STATE together, GRASP-HEIGHT from the hand; the measured
-  // finger separation is the object's width, and it has now proved GRASPABLE. Fingers that
-  // close on nothing are a failed postcondition.
+  // FINISH-UP: with a touch and the fingers stopped about as far apart as the object is
+  // believed wide, the object is IN-HAND: ABSTRACT-LOCATION and GRASP-STATE together,
+  // GRASP-HEIGHT from the hand; the measured finger separation is the object's width, and it
+  // has now proved GRASPABLE. Fingers that close on nothing, or on much less than the object
+  // (an edge or a corner of it), are a failed postcondition.
   FinishUpResult FinishUp(const ActionCall& call, const std::vector<PrimitiveReply>& /*replies*/,
                           WorldModel* world) const override {
     const std::string& object = Arg(call, 0);
@@ -27,6 +28,15 @@ class Grasp : public ActionRoutines {
     if (!TouchActive(hand, tuning()) || hand.finger_separation < tuning().closed_separation) {
       return FinishUpResult::Failed("IN-HAND(" + object + ")",
                                     "the fingers closed on nothing: no touch");
+    }
+    const ObjectDescriptor* believed = world->FindObject(object);
+    if (believed != nullptr && believed->width > 0 &&
+        hand.finger_separation < believed->width - tuning().in_hand_width_tolerance) {
+      return FinishUpResult::Failed(
+          "IN-HAND(" + object + ")",
+          "the fingers closed to " + Millimetres(hand.finger_separation) + ", " +
+              Millimetres(believed->width - hand.finger_separation) + " narrower than " + object +
+              " is believed wide (" + Millimetres(believed->width) + ")");
     }
     world->SetAbstractLocation(object, AbstractLocation::InHand());
     world->SetGraspHeight(hand.frame.position[2]);
@@ -36,19 +46,24 @@ class Grasp : public ActionRoutines {
     return FinishUpResult::Ok();
   }
 
-  // FRA-ROUTINE (4.6.4): fingers that closed on nothing leave SLIDE-OUT and WITHIN-GRASP; a
-  // rock too large to grasp would have stopped them open, so GRASPABLE is ruled out. A
-  // failure message from the fingers leaves WITHIN-GRASP and GRASPABLE.
+  // FRA-ROUTINE (4.6.4): fingers that closed on nothing, or on much less than the rock, leave
+  // SLIDE-OUT and WITHIN-GRASP; a rock too large to grasp would have stopped them open, so
+  // GRASPABLE is ruled out. A failure message from the fingers leaves WITHIN-GRASP and
+  // GRASPABLE.
   FraResult Fra(const AnalysisInput& input) const override {
     const std::string& rock = Arg(input.call, 0);
     const FailureReasonRef slide_out = Reason(FailureKind::kOperational, "SLIDE-OUT");
     const FailureReasonRef within = Reason(FailureKind::kPrecondition, "WITHIN-GRASP", {rock});
     const FailureReasonRef graspable = Reason(FailureKind::kConstraint, "GRASPABLE", {rock});
     if (input.failure.source == FailureSource::kPostcondition) {
+      const HandDescriptor& hand = input.world.hand();
+      const double separation = hand.finger_separation;
+      const bool on_something =
+          TouchActive(hand, tuning()) && separation >= tuning().closed_separation;
       return FraVerdict({slide_out, within}, {},
-                        "the fingers closed on nothing (separation " +
-                            Millimetres(input.world.hand().finger_separation) +
-                            "): nothing too wide was between them");
+                        std::string("the fingers closed on ") +
+                            (on_something ? "less than the rock" : "nothing") + " (separation " +
+                            Millimetres(separation) + "): nothing too wide was between them");
     }
     return FraVerdict({within, graspable}, {}, "the fingers failed: " + input.failure.what);
   }

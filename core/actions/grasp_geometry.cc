@@ -1,6 +1,7 @@
 #include "core/actions/grasp_geometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mend::core {
 
@@ -10,11 +11,26 @@ Vec3 HorizontalUnit(const Vec3& v, const Vec3& fallback) {
   return norm < 1e-9 ? fallback : (1.0 / norm) * flat;
 }
 
+Vec3 Fingertips(const HandFrame& hand, const ActionTuning& tuning) {
+  return hand.position + tuning.fingertip_beyond_grasp * hand.approach;
+}
+
+double DistanceFromObject(const Vec3& p, const ObjectDescriptor& object) {
+  const double across = std::hypot(p[0] - object.location[0], p[1] - object.location[1]);
+  const double outside = std::max(0.0, across - object.width / 2);
+  const double top = object.support_level + object.height;
+  const double above_or_below = std::max({0.0, p[2] - top, object.support_level - p[2]});
+  return std::hypot(outside, above_or_below);
+}
+
+double LowestGraspHeight(const ObjectDescriptor& object, const ActionTuning& tuning) {
+  return object.support_level + tuning.fingertip_beyond_grasp + tuning.fingertip_above_support;
+}
+
 HandFrame GraspFrame(const ObjectDescriptor& object, const ActionTuning& tuning) {
   HandFrame frame;
   frame.position = object.location;
-  frame.position[2] =
-      std::max(object.location[2], object.support_level + tuning.grasp_above_support);
+  frame.position[2] = std::max(object.location[2], LowestGraspHeight(object, tuning));
   frame.approach = {0, 0, -1};
   frame.sliding = HorizontalUnit(object.grasp_direction, {0, 1, 0});
   return frame;

@@ -12,9 +12,20 @@ namespace mend::core {
 // `v` projected on the horizontal plane and normalised; `fallback` when that is near zero.
 Vec3 HorizontalUnit(const Vec3& v, const Vec3& fallback);
 
-// MOVE-HAND-TO-GRASP's frame: at the object's location, its height clipped to at least the
-// support level plus tuning.grasp_above_support; approach straight down (0, 0, -1); sliding
-// along the grasp direction the vision system suggests (3.4.1 1a).
+// Where the fingertips of `hand` are: tuning.fingertip_beyond_grasp along its approach vector.
+Vec3 Fingertips(const HandFrame& hand, const ActionTuning& tuning);
+
+// How far the point `p` lies outside the object's believed extent: a vertical cylinder of the
+// object's width about its location, from its support level to its top (m; 0 inside).
+double DistanceFromObject(const Vec3& p, const ObjectDescriptor& object);
+
+// The lowest grasp centre: the fingertips tuning.fingertip_above_support above the object's
+// believed support level.
+double LowestGraspHeight(const ObjectDescriptor& object, const ActionTuning& tuning);
+
+// MOVE-HAND-TO-GRASP's frame: at the object's location, its height clipped to at least
+// LowestGraspHeight; approach straight down (0, 0, -1); sliding along the grasp direction the
+// vision system suggests (3.4.1 1a).
 HandFrame GraspFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
 
 // APPROACH's frame: the grasp frame raised to tuning.approach_height above the object's top.

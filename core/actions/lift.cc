@@ -40,13 +40,16 @@ class Lift : public ActionRoutines {
 
   // FRA-ROUTINE (as TRANSPORT, 4.6.5): on SATURATION, touch still active and the hand not
   // moved leaves MOVABLE; a hand that moved, COLLISION; no touch, IN-HAND (and MOVABLE: the
-  // rock stayed down). TOLERANCE-EXCEEDED is SERVO-ERROR; no touch once raised is IN-HAND.
+  // rock stayed down). TOLERANCE-EXCEEDED is SERVO-ERROR. No touch once raised leaves what
+  // GRASP's (4.6.4) leaves for fingers that closed on nothing: the grip (IN-HAND: too heavy,
+  // too slippery) and WITHIN-GRASP (held off-centre, from a wrong LOCATION).
   FraResult Fra(const AnalysisInput& input) const override {
     const std::string& rock = Arg(input.call, 0);
     const FailureReasonRef movable = Reason(FailureKind::kConstraint, "MOVABLE", {rock});
     const FailureReasonRef in_hand = Reason(FailureKind::kPrecondition, "IN-HAND", {rock});
+    const FailureReasonRef within = Reason(FailureKind::kPrecondition, "WITHIN-GRASP", {rock});
     if (input.failure.source == FailureSource::kPostcondition) {
-      return FraVerdict({in_hand}, {}, "no touch once raised: the object slipped out");
+      return FraVerdict({in_hand, within}, {}, "no touch once raised: the object slipped out");
     }
     const PrimitiveReply* reply = FailedReply(input);
     if (reply == nullptr || !Saturated(*reply)) return ServoOrCollision(input);
@@ -59,12 +62,18 @@ class Lift : public ActionRoutines {
   }
 
  protected:
-  // INITIATE: the object in the hand (touch); MOVABLE only if it has been carried before.
+  // INITIATE: the object in the hand (touch); MOVABLE only if it has been carried before;
+  // WITHIN-GRASP never (nothing senses where between the fingers the object is).
   Judgement CheckCondition(const Condition& condition, const ActionCall& call,
                            const WorldModel& world) const override {
     const std::string& name = condition.what.name;
     if (name == "IN-HAND") return JudgeInHand(world, Arg(call, 0), tuning());
     if (name == "MOVABLE") return JudgeMovable(world, Arg(call, 0));
+    if (name == "WITHIN-GRASP") {
+      return {Verdict::kUnverified,
+              "where a held object sits between the fingers is not sensed (the touch sensors "
+              "say only that it touches)"};
+    }
     return ActionRoutines::CheckCondition(condition, call, world);
   }
 };

@@ -47,13 +47,13 @@ class MoveHandToGrasp : public ActionRoutines {
   }
 
   // FRA-ROUTINE (Fig 4.4, 4.6.1, 4.6.2): SATURATION? no: SERVO-ERROR (LOCATION and
-  // NOT-GRASPABLE unlikely); yes: NEAR-DESTINATION (the grasp frame from belief, position and
-  // tilt of the fingers)? no: COLLISION; yes: PESV (position along the sliding vector, and
-  // orientation)? yes: SERVO-ERROR; no: LOCATION, and NOT-GRASPABLE unless the EYE saw the rock
-  // clearly narrower than the open hand. A touch after the move (FINISH-UP) means the fingers
-  // came down off-centre: SERVO-ERROR with PESV, else LOCATION. NOT-REACHABLE: the grasp frame
-  // is out of the arm's reach, which nothing of the model explains (no servo error: the arm
-  // did not move).
+  // NOT-GRASPABLE unlikely); yes: NEAR-DESTINATION (the fingertips near the object as believed,
+  // and the fingers not tilted from the grasp frame)? no: COLLISION; yes: PESV (position along the
+  // sliding vector, and orientation)? yes: SERVO-ERROR; no: LOCATION, and NOT-GRASPABLE unless the
+  // EYE saw the rock clearly narrower than the open hand. A touch after the move (FINISH-UP) means
+  // the fingers came down off-centre: SERVO-ERROR with PESV, else LOCATION. NOT-REACHABLE: the
+  // grasp frame is out of the arm's reach, which nothing of the model explains (no servo error: the
+  // arm did not move).
   FraResult Fra(const AnalysisInput& input) const override {
     const std::string& rock = Arg(input.call, 0);
     const FailureReasonRef servo = Reason(FailureKind::kOperational, "SERVO-ERROR");
@@ -78,10 +78,11 @@ class MoveHandToGrasp : public ActionRoutines {
     }
     const HandFrame destination = GraspFrame(*object, tuning());
     const std::string distance =
-        "hand " + Millimetres(Norm(reply->arm.hand.position - destination.position)) +
-        " from the grasp frame, fingers tilted " +
+        "fingertips " +
+        Millimetres(DistanceFromObject(Fingertips(reply->arm.hand, tuning()), *object)) + " from " +
+        rock + " as believed, fingers tilted " +
         Radians(ApproachTilt(destination, reply->arm.hand));
-    if (!NearDestination(reply->arm, destination, tuning())) {
+    if (!NearDestination(reply->arm, destination, *object, tuning())) {
       return FraVerdict({collision}, {}, "SATURATION, not NEAR-DESTINATION (" + distance + ")");
     }
     if (pesv) {

@@ -17,10 +17,6 @@ std::string Numbers(const char* format, double a, double b = 0, double c = 0) {
   return text;
 }
 
-Vec3 Tip(const HandFrame& hand, const ActionTuning& tuning) {
-  return hand.position + tuning.fingertip_beyond_grasp * hand.approach;
-}
-
 Vec3 Palm(const HandFrame& hand, const ActionTuning& tuning) {
   return hand.position - tuning.palm_behind_grasp * hand.approach;
 }
@@ -70,11 +66,11 @@ TestReading BumpTest(int side, const MoaInput& input, const ObjectDescriptor& ob
   if (Saturated(moved)) {
     return TestReading::Read(
         true, "bumped into something while moving over, " +
-                  Millimetres(Tip(moved.arm.hand, tuning)[2] - object.support_level) +
+                  Millimetres(Fingertips(moved.arm.hand, tuning)[2] - object.support_level) +
                   " above the support level");
   }
   const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, down)));
-  const double height = Tip(lowered.arm.hand, tuning)[2] - object.support_level;
+  const double height = Fingertips(lowered.arm.hand, tuning)[2] - object.support_level;
   const bool bump = Saturated(lowered) && height > tuning.bump_above_ground;
   // up again, so no pad stays pressed against the object (the fingers must open afterwards)
   gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, over)));
@@ -99,7 +95,7 @@ TestReading CentreBumpTest(const MoaInput& input, const ObjectDescriptor& object
   Vec3 down = up;
   down[2] = object.support_level + 0.005 - tuning.fingertip_beyond_grasp * failure.approach[2];
   const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, down)));
-  const double height = Tip(lowered.arm.hand, tuning)[2] - object.support_level;
+  const double height = Fingertips(lowered.arm.hand, tuning)[2] - object.support_level;
   gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
   gatherer.Acquire(Primitive::Separate(world.hand().max_separation));
   const bool bump = Saturated(lowered) && height > tuning.bump_above_ground;
@@ -172,7 +168,7 @@ TestReading ReadHandToGraspFeedback(std::string_view test, const MoaInput& input
     return TestReading::NoReading("no located object or no ARM feedback");
   }
   const double top = object->support_level + object->height;
-  const double tip = Tip(feedback->hand, tuning)[2];
+  const double tip = Fingertips(feedback->hand, tuning)[2];
   const double palm = Palm(feedback->hand, tuning)[2];
   const double above_support = tip - object->support_level;
   if (test == "HAND-ON-OBJECT") {
@@ -249,7 +245,7 @@ TestReading RunGraspInformationTest(std::string_view test, const MoaInput& input
       Vec3 low = over;
       low[2] = down;
       const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(start, low)));
-      const double height = Tip(lowered.arm.hand, tuning)[2] - object.support_level;
+      const double height = Fingertips(lowered.arm.hand, tuning)[2] - object.support_level;
       gatherer.Acquire(Primitive::MoveTo(WithPosition(start, over)));
       if (!Saturated(lowered) || height <= tuning.bump_above_ground) continue;
       // the fingertips came down on the near part of its top: its centre lies further out,

@@ -70,6 +70,19 @@ std::vector<bool> UnknownBodies(const mjModel* m, const RobotIndex& index) {
   return unknown;
 }
 
+// By body id: true for the stereo head's housing (body head_pan and what it carries). The
+// cameras sit in front of it and it moves with them, so it is never in their view; when the
+// robot-eye position error moves the cameras without the model's housing (CameraCalibration-
+// Error renders them at their true poses), it must not be drawn, or a head moved back more
+// than its own depth sees its housing from behind.
+std::vector<bool> HeadHousing(const mjModel* m) {
+  std::vector<bool> housing(m->nbody, false);
+  const int head = mj_name2id(m, mjOBJ_BODY, "head_pan");
+  if (head < 0) return housing;
+  for (int body = 1; body < m->nbody; ++body) housing[body] = Within(m, body, {head});
+  return housing;
+}
+
 }  // namespace
 
 MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError* calibration,
@@ -82,6 +95,8 @@ MujocoEye::MujocoEye(World* world, MujocoArm* arm, const CameraCalibrationError*
   renderer_ = ThreadRenderer(world, config.render);
   belief_ = MakePooledData(world->model());
   belief_frame_.hidden_bodies = UnknownBodies(world->model(), world->index());
+  observed_frame_.depth = false;  // a camera measures light, not distance
+  observed_frame_.hidden_bodies = HeadHousing(world->model());
 }
 
 render::CameraRenderer* MujocoEye::Renderer() {
@@ -123,8 +138,7 @@ render::StereoPair MujocoEye::CaptureObserved(const render::StereoRig& rig,
   mjData* d = world_->data();
   mj_kinematics(world_->model(), d);
   mj_camlight(world_->model(), d);
-  render::FrameOptions rgb_only;
-  rgb_only.depth = false;  // a camera measures light, not distance
+  render::FrameOptions rgb_only = observed_frame_;
   rgb_only.window = window;
   std::optional<std::array<render::CameraPose, 2>> truth;
   if (calibration_ != nullptr && !calibration_->none()) {

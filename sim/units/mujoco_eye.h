@@ -112,9 +112,10 @@ class MujocoEye : public core::EyeUnit {
   // this thread's renderer of the scene (not owned), bound to this world's model before each use
   render::CameraRenderer* renderer_ = nullptr;
   render::CameraRenderer* Renderer();
-  PooledData belief_;                  // the model posed as the robot believes
-  render::FrameOptions belief_frame_;  // depth, the unknown bodies hidden, stations surveyed
-  uint64_t captures_ = 0;              // observed pairs so far: the noise's draw index
+  PooledData belief_;                    // the model posed as the robot believes
+  render::FrameOptions belief_frame_;    // depth, the unknown bodies hidden, stations surveyed
+  render::FrameOptions observed_frame_;  // no depth, the head's housing hidden
+  uint64_t captures_ = 0;                // observed pairs so far: the noise's draw index
 };
 
 }  // namespace mend::sim

@@ -74,10 +74,11 @@ TEST(FraScenarioTest, InformationErrorTracesLocationToLocateAndPatchesLocAcc) { 
   ASSERT_EQ(tree.failures.size(), 3u);
   EXPECT_EQ(tree.LinkedAction(1), 1);
   EXPECT_EQ(tree.links[2].kind, LinkKind::kIpb);
-  EXPECT_EQ(tree.fra_rationale,
-            "SATURATION, NEAR-DESTINATION (hand 40.0 mm from the grasp frame, fingers tilted "
-            "0.000 rad), no PESV (position error along the sliding vector 0.0 mm, orientation "
-            "error 0.000 rad); estimated width 40.0 mm fits the hand");
+  EXPECT_EQ(
+      tree.fra_rationale,
+      "SATURATION, NEAR-DESTINATION (fingertips 0.0 mm from ROCK1 as believed, fingers "
+      "tilted 0.000 rad), no PESV (position error along the sliding vector 0.0 mm, orientation "
+      "error 0.000 rad); estimated width 40.0 mm fits the hand");
   EXPECT_THAT(scene.TraceCalls(),
               ElementsAre("LOCATE(ROCK1)", "OPEN", "MOVE-HAND-TO-GRASP(ROCK1)", "APPROACH(ROCK1)",
                           "LOCATE-RELATIVE-TO-HAND(ROCK1)", "MOVE-HAND-TO-GRASP(ROCK1)",
@@ -135,6 +136,32 @@ TEST(FraScenarioTest, MultipleExplanationsSeverityPrefersThePreconditionChain) {
   EXPECT_THAT(episode.patch,
               ElementsAre("OPEN", "APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)",
                           "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)"));
+  EXPECT_TRUE(scene.world.FindObject("ROCK1")->held);
+}
+
+// LIFT is ours, not the thesis's; its FRA gives what GRASP's gives (4.6.4): a rock lost on the
+// way up may have been held off-centre, and WITHIN-GRASP leads back to the LOCATION it came
+// from.
+TEST(FraScenarioTest, ARockLostOnTheWayUpLeadsBackToItsLocation) {
+  test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
+  scene.arm.DropOnNextCarry();
+  const core::RunResult result = scene.Run("PICKUP", {"ROCK1"});
+  ASSERT_FALSE(scene.episodes().empty()) << result.report;
+  const RecoveryEpisode& episode = scene.episodes()[0];
+  EXPECT_EQ(episode.failed_action, "LIFT(ROCK1)");
+  EXPECT_EQ(episode.tree.fra_rationale, "no touch once raised: the object slipped out");
+  ASSERT_TRUE(episode.chosen.has_value());
+  EXPECT_THAT(ChainText(*episode.chosen),
+              ElementsAre("goal IN-HAND(ROCK1) @ LIFT(ROCK1)",
+                          "precondition WITHIN-GRASP(ROCK1) @ LIFT(ROCK1)",
+                          "information LOCATION(ROCK1) @ MOVE-HAND-TO-GRASP(ROCK1)",
+                          "operational INACCURACY @ LOCATE(ROCK1)"));
+  // IN-HAND was verified by touch when LIFT started: before WITHIN-GRASP, nothing explained it
+  EXPECT_TRUE(episode.alternatives.empty());
+  EXPECT_THAT(episode.patch,
+              ElementsAre("OPEN", "APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)",
+                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
+  EXPECT_EQ(StatusOf(result, scene.episodes()), TrialStatus::kSuccess) << result.report;
   EXPECT_TRUE(scene.world.FindObject("ROCK1")->held);
 }
 

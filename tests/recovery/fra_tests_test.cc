@@ -53,13 +53,34 @@ TEST(MoveHandToGraspFraTest, ToleranceWithoutSaturationIsServoError) {  // 4.6.1
             "possible: SERVO-ERROR | unlikely: LOCATION(ROCK1), GRASPABLE(ROCK1)");
 }
 
-TEST(MoveHandToGraspFraTest, SaturationFarFromTheDestinationIsCollision) {
+TEST(MoveHandToGraspFraTest, SaturationFarFromTheObjectIsCollision) {
   FraCase c;
-  // 71 mm above the grasp frame: just beyond near_destination_tolerance (70 mm)
-  EXPECT_EQ(Verdict(c.Mhtg(kGraspFrame, {0.5, 0, 0.091}, Completion::kSaturation)),
+  // the fingertips (25 mm below the hand) 41 mm above the rock's believed top (40 mm): just
+  // beyond near_destination_tolerance (40 mm); then 39 mm above it
+  EXPECT_EQ(Verdict(c.Mhtg(kGraspFrame, {0.5, 0, 0.106}, Completion::kSaturation)),
             "possible: COLLISION | unlikely: ");
-  EXPECT_EQ(Verdict(c.Mhtg(kGraspFrame, {0.5, 0, 0.089}, Completion::kSaturation)),
+  EXPECT_EQ(Verdict(c.Mhtg(kGraspFrame, {0.5, 0, 0.104}, Completion::kSaturation)),
             "possible: LOCATION(ROCK1) | unlikely: GRASPABLE(ROCK1)");
+  // beside the rock: 41 mm beyond its 20 mm half-width, at its height
+  EXPECT_EQ(Verdict(c.Mhtg(kGraspFrame, {0.5, 0.061, 0.05}, Completion::kSaturation)),
+            "possible: COLLISION | unlikely: ");
+}
+
+// Thesis 4.6.2: "FRA-ROUTINE eliminates this by verifying that the hand is near the object to
+// be grasped". A hand resting on a 10 cm rock is 75 mm above its grasp frame (the rock's
+// centre), which a fixed distance from that frame called COLLISION.
+TEST(MoveHandToGraspFraTest, AHandRestingOnATallRockIsNearIt) {
+  FraCase c;
+  c.world = recovery::test::WorldWithRock("ROCK1", {0.5, 0, 0.05});
+  LocateResult tall;
+  tall.location = {0.5, 0, 0.05};
+  tall.width = 0.04;
+  tall.height = 0.10;
+  tall.support_level = 0;
+  c.world.RecordLocation("ROCK1", tall, "LOCATE");
+  const FraResult result = c.Mhtg({0.5, 0, 0.05}, {0.5, 0, 0.125}, Completion::kSaturation);
+  EXPECT_EQ(Verdict(result), "possible: LOCATION(ROCK1) | unlikely: GRASPABLE(ROCK1)");
+  EXPECT_THAT(result.rationale, ::testing::HasSubstr("fingertips 0.0 mm from ROCK1 as believed"));
 }
 
 TEST(MoveHandToGraspFraTest, SaturationNearWithPesvIsServoErrorWithoutIsLocation) {  // 4.6.2
@@ -157,8 +178,8 @@ TEST(MoveHandToGraspFraTest, FingersKnockedAskewAreNotNearTheDestination) {
   const FraResult askew = c.Run("MOVE-HAND-TO-GRASP", {"ROCK1"});
   EXPECT_EQ(Verdict(askew), "possible: COLLISION | unlikely: ");
   EXPECT_EQ(askew.rationale,
-            "SATURATION, not NEAR-DESTINATION (hand 40.0 mm from the grasp frame, fingers tilted "
-            "0.400 rad)");
+            "SATURATION, not NEAR-DESTINATION (fingertips 0.0 mm from ROCK1 as believed, fingers "
+            "tilted 0.400 rad)");
   reply.arm.hand = Tilted(MoveReply(kGraspFrame, {0.5, 0, 0.06}, Completion::kSaturation).arm.hand,
                           0.3);  // near, but turned: PESV
   c.replies = {reply};

@@ -173,13 +173,6 @@ void Mix(uint64_t* hash, const double* values, int n) {
 
 class PooledTrialTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    auto loaded = core::LoadDefaultKnowledge(MEND_TEST_DATA_DIR);
-    ASSERT_TRUE(loaded.ok());
-    knowledge_ = new core::Knowledge(std::move(*loaded.value));
-  }
-  static void TearDownTestSuite() { delete knowledge_; }
-
   static TrialConfig Config(const std::string& scene, uint64_t seed) {
     TrialConfig config;
     config.scene = testing::MjcfPath(scene);
@@ -200,7 +193,7 @@ class PooledTrialTest : public ::testing::Test {
       Mix(&print.steps_hash, world.data()->qvel, world.model()->nv);
       ++print.steps;
     };
-    const TrialResult result = RunTrial(config, *knowledge_, recovery, {}, hook);
+    const TrialResult result = RunTrial(config, testing::ShippedKnowledge(), recovery, {}, hook);
     print.simulated_seconds = result.simulated_seconds;
     print.verdict = result.score.verdict;
     print.report = result.run.report;
@@ -219,10 +212,7 @@ class PooledTrialTest : public ::testing::Test {
       }
     }
   }
-
-  static core::Knowledge* knowledge_;
 };
-core::Knowledge* PooledTrialTest::knowledge_ = nullptr;
 
 TEST_F(PooledTrialTest, ATrialOnReusedMjDataIsTheTrialOnNewOnes) {
   InstallMujocoHandlers();

@@ -24,6 +24,7 @@ namespace {
 
 using core::operator+;
 using core::operator-;
+using core::operator*;
 using ::testing::HasSubstr;
 
 class MujocoEyeTest : public ::testing::Test {
@@ -84,6 +85,29 @@ TEST_F(MujocoEyeTest, TheCentreIsTheFootprintsCentreAtHalfHeight) {
   // the outline points lie on the visible edges: many of them, from both images' rows
   EXPECT_GE(estimate.outline_points, 60);
   EXPECT_GT(estimate.left_pixels, 500);
+}
+
+// The robot-eye position error moves the head as one body: the cameras never see their own
+// housing. Moved back along the line of sight by more than the housing's depth (10 cm behind
+// the cameras), they used to look at it from behind and find nothing; a pure offset biases
+// LOCATE by the offset itself, and by nothing else.
+TEST_F(MujocoEyeTest, AHeadMovedBackSeesTheRockNotItsOwnHousing) {
+  ASSERT_TRUE(PlaceRock(&world_, rock_, {0.6, 0, 0.3}));
+  const core::Vec3 truth = TrueBodyPosition(world_, rock_);
+  const render::CameraPose camera = render::CameraPoseOf(world_.data(), world_.index().eye_left);
+  const core::Vec3 looking{-camera.xmat[2], -camera.xmat[5], -camera.xmat[8]};
+  for (double back : {0.06, 0.12, 0.16}) {
+    SCOPED_TRACE(back);
+    const core::Vec3 offset = -back * looking;
+    const CameraCalibrationError calibration = CameraCalibrationError::Fixed({0, 0, 0}, offset);
+    EyeConfig config;
+    config.noise_seed = static_cast<uint64_t>(back * 100);
+    MujocoEye eye(&world_, &arm_, &calibration, config);
+    const core::LocateResult located = eye.Locate("ROCK1");
+    ASSERT_EQ(located.completion, core::Completion::kCompleted) << located.detail;
+    // the nominal calibration places what the moved head sees off by the offset
+    EXPECT_LT(core::Norm(located.location - (truth - offset)), 0.015) << located.detail;
+  }
 }
 
 TEST_F(MujocoEyeTest, RelativeToHandCancelsAKnownCalibrationOffset) {

@@ -15,13 +15,6 @@ using ::testing::HasSubstr;
 
 class TrialTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    auto loaded = core::LoadDefaultKnowledge(MEND_TEST_DATA_DIR);
-    ASSERT_TRUE(loaded.ok());
-    knowledge_ = new core::Knowledge(std::move(*loaded.value));
-  }
-  static void TearDownTestSuite() { delete knowledge_; }
-
   TrialResult Run(const std::string& scene, const std::string& plan,
                   const std::vector<std::string>& args, uint64_t seed = 1) {
     TrialConfig config;
@@ -29,13 +22,12 @@ class TrialTest : public ::testing::Test {
     config.plan = plan;
     config.args = args;
     config.seed = seed;
-    return RunTrial(config, *knowledge_, recovery_, {});
+    return RunTrial(config, knowledge_, recovery_, {});
   }
 
-  static core::Knowledge* knowledge_;
+  const core::Knowledge& knowledge_ = testing::ShippedKnowledge();
   core::AbortRecoveryHandler recovery_;
 };
-core::Knowledge* TrialTest::knowledge_ = nullptr;
 
 const core::TraceNode& NodeOf(const core::ExecutionTrace& trace, const std::string& action) {
   for (const core::TraceNode& node : trace.nodes()) {
@@ -93,8 +85,8 @@ TEST_F(TrialTest, SameSeedSameTrial) {
   config.seed = 11;
   config.arm_errors.servo_probability = 0.5;
   config.arm_errors.pot_sigma.fill(0.002);
-  TrialResult a = RunTrial(config, *knowledge_, recovery_, {});
-  TrialResult b = RunTrial(config, *knowledge_, recovery_, {});
+  TrialResult a = RunTrial(config, knowledge_, recovery_, {});
+  TrialResult b = RunTrial(config, knowledge_, recovery_, {});
   ASSERT_EQ(a.trace.nodes().size(), b.trace.nodes().size());
   for (size_t i = 0; i < a.trace.nodes().size(); ++i) {
     EXPECT_EQ(a.trace.nodes()[i].messages, b.trace.nodes()[i].messages) << "node " << i;

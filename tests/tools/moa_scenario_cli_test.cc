@@ -8,6 +8,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "tests/tools/cli_runner.h"
 #include "tests/tools/scenario_cases.h"
@@ -68,11 +69,9 @@ struct KnownEnding {
   const char* status;
   bool lifted;  // the ground truth's verdict
 };
-constexpr KnownEnding kKnownEndings[] = {
-    // the wet rock slips in the fingers on LIFT: the pads still read 7 N, but at the end it
-    // hangs against one finger only (a success MEND believes in and the truth does not)
-    {"moa-slide-out", 3, "success", false},
-};
+// None at present: moa-slide-out seed 3, where the wet rock slipped in the fingers on LIFT,
+// ends lifted since the fingertips clear the ground (core/actions/grasp_geometry.h).
+const std::vector<KnownEnding> kKnownEndings = {};
 
 KnownEnding EndingOf(const char* scenario, uint64_t seed) {
   for (const KnownEnding& known : kKnownEndings) {

@@ -53,7 +53,10 @@ TEST_F(ActionRoutinesTest, MoveHandToGraspDerivesTheGraspFrameFromTheDescriptor)
   ASSERT_FALSE(interpretation.error.has_value());
   ASSERT_EQ(interpretation.primitives.size(), 2u);  // via the approach point, then the grasp
   const HandFrame& grasp = interpretation.primitives[1].frame;
-  EXPECT_EQ(grasp.position, (Vec3{0.5, 0.0, tuning_.grasp_above_support}));  // clipped up
+  // clipped up: the fingertips 10 mm above the support level, not in the ground
+  EXPECT_DOUBLE_EQ(grasp.position[0], 0.5);
+  EXPECT_DOUBLE_EQ(grasp.position[1], 0.0);
+  EXPECT_DOUBLE_EQ(grasp.position[2] - tuning_.fingertip_beyond_grasp, 0.01);
   EXPECT_EQ(grasp.approach, (Vec3{0, 0, -1}));
   EXPECT_EQ(grasp.sliding, (Vec3{0, 1, 0}));  // the grasp direction, normalised
   EXPECT_DOUBLE_EQ(interpretation.primitives[0].frame.position[2], 0.01 + tuning_.approach_height);
@@ -143,6 +146,26 @@ TEST_F(ActionRoutinesTest, GraspWithNoTouchIsAFailedPostcondition) {
   const FinishUpResult finished = Routines("GRASP").FinishUp({"GRASP", {"ROCK1"}, ""}, {}, &world_);
   EXPECT_EQ(finished.failed_postcondition, "IN-HAND(ROCK1)");
   EXPECT_EQ(world_.hand().grasp_state(), GraspState::kEmpty);
+}
+
+// The fingers touching but closed far narrower than the rock is believed wide hold an edge or a
+// corner of it, or nothing: no IN-HAND (a 37 mm rock with the fingers 8 mm apart, 0.8 N).
+TEST_F(ActionRoutinesTest, GraspClosedFarNarrowerThanTheBelievedWidthIsNotInHand) {
+  LocateResult rock;
+  rock.location = {0.5, 0.0, 0.02};
+  rock.width = 0.037;
+  rock.height = 0.04;
+  world_.RecordLocation("ROCK1", rock, "LOCATE");
+  Hand({0.5, 0, 0.035}, 0.008, 0.8);
+  const FinishUpResult finished = Routines("GRASP").FinishUp({"GRASP", {"ROCK1"}, ""}, {}, &world_);
+  EXPECT_EQ(finished.failed_postcondition, "IN-HAND(ROCK1)");
+  EXPECT_EQ(finished.detail,
+            "the fingers closed to 8.0 mm, 29.0 mm narrower than ROCK1 is believed wide (37.0 mm)");
+  EXPECT_EQ(world_.hand().grasp_state(), GraspState::kEmpty);
+  // within in_hand_width_tolerance (15 mm) of the believed width: held
+  Hand({0.5, 0, 0.035}, 0.023, 0.8);
+  EXPECT_TRUE(Routines("GRASP").FinishUp({"GRASP", {"ROCK1"}, ""}, {}, &world_).ok());
+  EXPECT_DOUBLE_EQ(world_.FindObject("ROCK1")->width, 0.023);
 }
 
 TEST_F(ActionRoutinesTest, TransportPlacesTheObjectFromGraspHeightAndLetgoOccupiesTheStation) {

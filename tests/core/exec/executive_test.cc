@@ -57,8 +57,10 @@ TEST(ExecutiveTest, PickupRunsToCompletionAndRockIsHeld) {
   const double lift = ActionTuning().lift_height;
   EXPECT_EQ(world.FindObject("ROCK1")->abstract_location(), AbstractLocation::InHand());
   EXPECT_EQ(world.hand().grasp_state(), GraspState::kHolding);
-  EXPECT_NEAR(world.hand().grasp_height, 0.02, 1e-9);
-  EXPECT_NEAR(world.hand().frame.position[2], 0.02 + lift, 1e-9);
+  // the 4 cm rock's centre is 20 mm up: the grasp is raised so the fingertips (25 mm below it)
+  // stay 10 mm above the ground
+  EXPECT_NEAR(world.hand().grasp_height, 0.035, 1e-9);
+  EXPECT_NEAR(world.hand().frame.position[2], 0.035 + lift, 1e-9);
   EXPECT_TRUE(world.FindObject("ROCK1")->known_movable);
   EXPECT_TRUE(world.IsConsistent());
   // truth (only the test reads it): it is held, its bottom the lift height off the ground
@@ -88,14 +90,15 @@ TEST(ExecutiveTest, WithinGraspAndGraspableAreUnverifiedBeforeGrasp) {
   EXPECT_FALSE(scene.executive.trace().IsUnverified(move.id, {"OPEN-HAND", {}}));
   EXPECT_FALSE(scene.executive.trace().IsUnverified(move.id, {"EMPTY-HAND", {}}));
   EXPECT_TRUE(scene.executive.trace().IsUnverified(move.id, {"GRASPABLE", {"ROCK1"}}));
-  // LIFT: IN-HAND verified by touch; MOVABLE unverified, the rock never carried before it
+  // LIFT: IN-HAND verified by touch; MOVABLE unverified, the rock never carried before it;
+  // WITHIN-GRASP unverified, where the rock sits between the fingers not being sensed
   const TraceNode& lift = scene.executive.trace().nodes()[4];
   ASSERT_EQ(lift.call.action, "LIFT");
   EXPECT_EQ(lift.label, "NODE-E");
   EXPECT_FALSE(scene.executive.trace().IsUnverified(lift.id, {"IN-HAND", {"ROCK1"}}));
-  ASSERT_EQ(lift.unverified.size(), 1u);
-  EXPECT_EQ(lift.unverified[0].kind, FailureKind::kConstraint);
+  ASSERT_EQ(lift.unverified.size(), 2u);
   EXPECT_TRUE(scene.executive.trace().IsUnverified(lift.id, {"MOVABLE", {"ROCK1"}}));
+  EXPECT_TRUE(scene.executive.trace().IsUnverified(lift.id, {"WITHIN-GRASP", {"ROCK1"}}));
 }
 
 TEST(ExecutiveTest, HandLeftClosedMakesTheExecutiveInsertOpenBeforeMoveHandToGrasp) {
@@ -140,8 +143,8 @@ TEST(ExecutiveTest, ObserverSeesTheStateSequenceOfFigure33) {
   EXPECT_EQ(recorder.activities, expected);
   EXPECT_EQ(recorder.Count(EventKind::kPrimitiveSent), 7);
   EXPECT_EQ(recorder.Count(EventKind::kCompletionReceived), 7);
-  // GRASPABLE at C and D, WITHIN-GRASP at D, MOVABLE at E
-  EXPECT_EQ(recorder.Count(EventKind::kUnverified), 4);
+  // GRASPABLE at C and D, WITHIN-GRASP at D and E, MOVABLE at E
+  EXPECT_EQ(recorder.Count(EventKind::kUnverified), 5);
   EXPECT_EQ(recorder.Count(EventKind::kFailure), 0);
 }
 

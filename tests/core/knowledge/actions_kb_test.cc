@@ -110,6 +110,7 @@ const std::vector<AppendixModel>& Additions() {
         {"OE", "COLLISION"},
         {"CE", "MOVABLE(rock)"},
         {"PE", "IN-HAND(rock)"},
+        {"PE", "WITHIN-GRASP(rock)"},
         {"RESULT", "OFF-SUPPORT(rock)"}}},
       // the recoveries of multiple outcome analysis (Fig 5.7)
       {"SEARCH-LEFT", {"rock", "frame"}, kMoaRecovery},
