@@ -125,9 +125,10 @@ PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int ind
   std::string object = config.rock;
   std::transform(object.begin(), object.end(), object.begin(), ::toupper);
   const uint64_t trial_seed = TrialSeed(config.seed, static_cast<uint64_t>(index));
-  if (config.rock_size) {
+  if (!config.rock_sizes.empty() || config.rock_size) {
     RockVariation resized;
-    resized.size = config.rock_size;
+    resized.size = config.rock_sizes.empty() ? *config.rock_size
+                                             : config.rock_sizes.at(static_cast<size_t>(index));
     ApplyRockVariation(world, body, resized);
   }
   world->ResetToHome(0.1);
@@ -145,6 +146,7 @@ PlacementScore ScorePlacement(World* world, const EyeEvalConfig& config, int ind
   PlacementScore score;
   score.truth = TrueBodyPosition(*world, body);
   score.yaw = pose.yaw;
+  for (int k = 0; k < 3; ++k) score.half_extents[k] = world->model()->geom_size[3 * geom + k];
   score.distance = HeadDistance(*world, score.truth);
   const core::LocateResult located = eye.Locate(object);
   score.located = located.completion == core::Completion::kCompleted;

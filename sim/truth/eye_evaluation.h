@@ -22,6 +22,9 @@ struct EyeEvalConfig {
   std::string rock = "rock1";     // body name
   // half extents (m) of the rock's box instead of the scene's (sim/errors/rock_variation.h)
   std::optional<core::Vec3> rock_size;
+  // when not empty, placement k's half extents (m) instead: rock_sizes[k] (the experiment layer
+  // draws them from a campaign config's distributions); at least `placements` of them
+  std::vector<core::Vec3> rock_sizes;
   EyeConfig eye;              // the EYE (its noise seed is drawn per placement)
   double distance_bin = 0.1;  // m: width of the bins of LOCATE's error against distance
 };
@@ -35,6 +38,7 @@ struct PlacementScore {
   bool lrth = false;     // APPROACH reached and LOCATE-RELATIVE-TO-HAND answered COMPLETED
   double locate_error = 0, lrth_error = 0;
   double width_error = 0, height_error = 0;  // LOCATE's, signed
+  core::Vec3 half_extents{};                 // of the rock's box (m)
   std::string detail;
 };
 

@@ -70,5 +70,20 @@ TEST(EyeEvaluationTest, AResizedRockIsScoredAgainstItsOwnSize) {
   }
 }
 
+// Per-placement sizes (eye-eval --rock-sizes-from): placement k gets rock_sizes[k], whatever
+// the world held before, and the score names it.
+TEST(EyeEvaluationTest, EachPlacementGetsItsOwnRockSize) {
+  World world(testing::MjcfPath("pickup.xml"));
+  EyeEvalConfig config;
+  config.seed = 3;
+  config.rock_sizes = {{0.02, 0.03, 0.025}, {0.035, 0.02, 0.045}, {0.02, 0.03, 0.025}};
+  for (int index : {1, 0, 2}) {
+    const PlacementScore score = ScorePlacement(&world, config, index);
+    EXPECT_EQ(score.half_extents, config.rock_sizes[index]) << "placement " << index;
+    ASSERT_TRUE(score.located) << score.detail;
+    EXPECT_LT(std::abs(score.width_error), 0.015) << "placement " << index;
+  }
+}
+
 }  // namespace
 }  // namespace mend::sim

@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -73,6 +75,41 @@ TEST(EyeCliTest, EyeEvalWritesTheKeysAndIsDeterministic) {
   }
   EXPECT_THAT(a.output, HasSubstr("target: LOCATE p95 <= 10 mm"));
   std::filesystem::remove_all(dir);
+}
+
+// --rock-sizes-from: placement k's rock is the one trial k of the config draws: within the
+// config's [rock] bounds, not all alike, and refused before anything is printed when the file
+// is bad or --rock-size is given too.
+TEST(EyeCliTest, EyeEvalDrawsTheRocksOfACampaignConfig) {
+  auto r =
+      RunMend("eye-eval --placements 4 --seed 3 --calibration-error 0 --json - --rock-sizes-from " +
+              std::string(MEND_TEST_DATA_DIR) + "/bench/campaigns/discover-mhtg.toml");
+  ASSERT_NE(r.exit_code, 2) << r.output;
+  const std::string text = r.output.substr(r.output.find("{\n"));
+  const nlohmann::json json = nlohmann::json::parse(text.substr(0, text.rfind('}') + 1));
+  std::set<double> heights;
+  for (const nlohmann::json& placement : json["zero_calibration_error"]["per_placement"]) {
+    const std::vector<double> half = placement["half_extents_m"];
+    ASSERT_EQ(half.size(), 3u);
+    // discover-mhtg.toml: half_x, half_y 0.018-0.04 (a long rock's override: x to 0.08, y to
+    // 0.064), half_z 0.02-0.055
+    EXPECT_GE(half[0], 0.018);
+    EXPECT_LE(half[0], 0.08);
+    EXPECT_GE(half[1], 0.018);
+    EXPECT_LE(half[1], 0.064);
+    EXPECT_GE(half[2], 0.02);
+    EXPECT_LE(half[2], 0.055);
+    heights.insert(half[2]);
+  }
+  EXPECT_EQ(heights.size(), 4u);
+  EXPECT_THAT(r.output, HasSubstr("the half extents trial k of"));
+  r = RunMend("eye-eval --rock-sizes-from nosuch.toml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("nosuch.toml: error: cannot read the file"));
+  EXPECT_THAT(r.output, Not(HasSubstr("mend eye-eval:")));
+  r = RunMend("eye-eval --rock-size 0.03,0.03,0.03 --rock-sizes-from x.toml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--rock-size excludes --rock-sizes-from"));
 }
 
 TEST(EyeCliTest, SnapshotRejectsBadInput) {

@@ -1,5 +1,6 @@
 #include "tools/cli/cmd_eye_eval.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,8 @@
 #include "tools/campaign/io/data_dir.h"
 #include "tools/campaign/runner/eye_evaluation_runner.h"
 #include "tools/campaign/runner/indexed_runner.h"
+#include "tools/campaign/trial/world_sampler.h"
+#include "tools/cli/campaign_setup.h"
 #include "tools/cli/global_options.h"
 #include "tools/cli/option_checks.h"
 
@@ -31,6 +34,7 @@ struct EyeEvalOptions {
   int antialiasing = sim::EyeConfig{}.render.multisamples;
   std::string fovea = sim::EyeConfig{}.foveate ? "on" : "off";
   std::vector<double> rock_size;  // empty: the scene's rock
+  std::string rock_sizes_from;    // a campaign config: placement k's rock is its trial k's
 };
 
 nlohmann::json StatsJson(const sim::ErrorStats& stats);
@@ -66,6 +70,7 @@ nlohmann::json SweepJson(const sim::EyeEvalSummary& summary) {
                           {"lrth_error_mm", 1000 * p.lrth_error},
                           {"width_error_mm", 1000 * p.width_error},
                           {"height_error_mm", 1000 * p.height_error},
+                          {"half_extents_m", p.half_extents},
                           {"detail", p.detail}});
   }
   return {{"locate_mean_mm", summary.locate.mean_mm},
@@ -87,8 +92,10 @@ void PrintRow(const char* what, const sim::ErrorStats& stats, int of) {
               stats.count, of, stats.mean_mm, stats.p50_mm, stats.p95_mm, stats.max_mm);
 }
 
-sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& options, double sigma) {
+sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& options,
+                          const std::vector<core::Vec3>& rock_sizes, double sigma) {
   sim::EyeEvalConfig config;
+  config.rock_sizes = rock_sizes;
   config.placements = options.placements;
   config.seed = options.seed;
   config.calibration_sigma = sigma;
@@ -118,12 +125,35 @@ sim::EyeEvalSummary Sweep(const std::string& scene, const EyeEvalOptions& option
   return summary;
 }
 
+// "rock: trial k's half extents of FILE per placement k: x 20-35, y 20-35, z 20-50 mm".
+void PrintRockSizes(const std::string& file, const std::vector<core::Vec3>& sizes) {
+  std::printf("rock: per placement k, the half extents trial k of %s draws (--rock-sizes-from):",
+              file.c_str());
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    double low = sizes.front()[a], high = low;
+    for (const core::Vec3& size : sizes) {
+      low = std::min(low, size[a]);
+      high = std::max(high, size[a]);
+    }
+    std::printf("%s %s %.0f-%.0f mm", a == 0 ? "" : ",", axes[a], 1000 * low, 1000 * high);
+  }
+  std::printf("\n");
+}
+
 int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
   auto data_dir = campaign::FindDataDir(global.data_dir);
   auto scene = campaign::ResolveDataFile(data_dir, options.scene);
   sim::World check(scene.string());  // a bad scene is bad input before anything is printed
   sim::RequireRock(check.model(), sim::EyeEvalConfig{}.rock, check.path());
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
+  std::vector<core::Vec3> rock_sizes;  // a bad config is bad input before anything is printed
+  if (!options.rock_sizes_from.empty()) {
+    CampaignFlags flags;
+    flags.config = options.rock_sizes_from;
+    const campaign::CampaignConfig config = LoadCampaign(data_dir, flags);
+    rock_sizes = campaign::SampledRockSizes(config, options.seed, options.placements);
+  }
   // placement 0 runs first on this thread, the others on the workers (eye_campaign.cc)
   const int workers = campaign::ClampJobs(options.jobs, options.placements - 1);
   std::printf(
@@ -135,10 +165,11 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     std::printf("rock: half extents %.3f x %.3f x %.3f m (--rock-size)\n", options.rock_size[0],
                 options.rock_size[1], options.rock_size[2]);
   }
-  const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, 0.0);
+  if (!rock_sizes.empty()) PrintRockSizes(options.rock_sizes_from, rock_sizes);
+  const sim::EyeEvalSummary ideal = Sweep(scene.string(), options, rock_sizes, 0.0);
   const bool miscalibrated = options.calibration_error > 0;
   const sim::EyeEvalSummary biased =
-      miscalibrated ? Sweep(scene.string(), options, options.calibration_error) : ideal;
+      miscalibrated ? Sweep(scene.string(), options, rock_sizes, options.calibration_error) : ideal;
   const int n = options.placements;
   const bool locate_met = ideal.locate.count == n && ideal.locate.p95_mm <= 10.0;
   std::printf("target: LOCATE p95 <= 10 mm with no calibration error: %.1f mm, %s\n",
@@ -163,6 +194,9 @@ int RunEyeEval(const GlobalOptions& global, const EyeEvalOptions& options) {
     json["fovea"] = options.fovea == "on";
     json["rock_half_extents_m"] =
         options.rock_size.empty() ? nlohmann::json(nullptr) : nlohmann::json(options.rock_size);
+    json["rock_sizes_from"] = options.rock_sizes_from.empty()
+                                  ? nlohmann::json(nullptr)
+                                  : nlohmann::json(options.rock_sizes_from);
     json["zero_calibration_error"] = SweepJson(ideal);
     json["target_locate_met"] = locate_met;
     json["target_lrth_met"] = lrth_met;
@@ -245,6 +279,13 @@ void AddEyeEvalCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       ->delimiter(',')
       ->expected(3)
       ->check(NumberIn(0.005, 0.2));
+  command
+      ->add_option("--rock-sizes-from", options->rock_sizes_from,
+                   "FILE.toml: a campaign config; placement k's rock gets the half extents that "
+                   "trial k of that config draws with --seed (its [rock] half_x, half_y, half_z), "
+                   "e.g. bench/campaigns/standard.toml or discover-mhtg.toml: LOCATE over the "
+                   "rocks a campaign meets")
+      ->excludes("--rock-size");
   command->callback([=] { *exit_code = RunEyeEval(*global, *options); });
 }
 

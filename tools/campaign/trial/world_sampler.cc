@@ -135,6 +135,17 @@ WorldSample SampleWorld(const CampaignConfig& config, int trial) {
   return sample;
 }
 
+std::vector<core::Vec3> SampledRockSizes(CampaignConfig config, uint64_t seed, int count) {
+  config.seed = seed;
+  std::vector<core::Vec3> sizes;
+  for (int trial = 0; trial < count; ++trial) {
+    const WorldSample sample = SampleWorld(config, trial);
+    sizes.push_back({sample.values.at("rock.half_x"), sample.values.at("rock.half_y"),
+                     sample.values.at("rock.half_z")});
+  }
+  return sizes;
+}
+
 std::string DefaultScene(const CampaignConfig& config) {
   if (!config.scene.empty()) return config.scene;
   return config.plan == "COLLECT" ? "mjcf/collect.xml" : "mjcf/pickup.xml";

@@ -39,6 +39,10 @@ sim::TrialConfig TrialConfigFor(const CampaignConfig& config, const WorldSample&
 nlohmann::json WorldToJson(const WorldSample& sample,
                            const std::vector<sim::FiredInjection>* applied = nullptr);
 
+// The rock half extents (m) that trials 0..count-1 of `config` draw with campaign seed `seed`
+// (rock.half_x, rock.half_y, rock.half_z of SampleWorld): eye-eval's rocks "from a config".
+std::vector<core::Vec3> SampledRockSizes(CampaignConfig config, uint64_t seed, int count);
+
 // The scene a config's task runs in when it names none.
 std::string DefaultScene(const CampaignConfig& config);
 
