@@ -92,21 +92,25 @@ TEST_F(MujocoEyeTest, TheCentreIsTheFootprintsCentreAtHalfHeight) {
 // the cameras), they used to look at it from behind and find nothing; a pure offset biases
 // LOCATE by the offset itself, and by nothing else.
 TEST_F(MujocoEyeTest, AHeadMovedBackSeesTheRockNotItsOwnHousing) {
-  ASSERT_TRUE(PlaceRock(&world_, rock_, {0.6, 0, 0.3}));
-  const core::Vec3 truth = TrueBodyPosition(world_, rock_);
   const render::CameraPose camera = render::CameraPoseOf(world_.data(), world_.index().eye_left);
   const core::Vec3 looking{-camera.xmat[2], -camera.xmat[5], -camera.xmat[8]};
-  for (double back : {0.06, 0.12, 0.16}) {
-    SCOPED_TRACE(back);
-    const core::Vec3 offset = -back * looking;
-    const CameraCalibrationError calibration = CameraCalibrationError::Fixed({0, 0, 0}, offset);
-    EyeConfig config;
-    config.noise_seed = static_cast<uint64_t>(back * 100);
-    MujocoEye eye(&world_, &arm_, &calibration, config);
-    const core::LocateResult located = eye.Locate("ROCK1");
-    ASSERT_EQ(located.completion, core::Completion::kCompleted) << located.detail;
-    // the nominal calibration places what the moved head sees off by the offset
-    EXPECT_LT(core::Norm(located.location - (truth - offset)), 0.015) << located.detail;
+  uint64_t seed = 0;
+  for (const RockPose& pose : {RockPose{0.6, 0, 0.3}, RockPose{0.5, -0.15, 1.2}}) {
+    ASSERT_TRUE(PlaceRock(&world_, rock_, pose));
+    const core::Vec3 truth = TrueBodyPosition(world_, rock_);
+    for (double back : {0.06, 0.12, 0.16}) {
+      SCOPED_TRACE(std::to_string(pose.x) + ", " + std::to_string(pose.y) + ": back " +
+                   std::to_string(back));
+      const core::Vec3 offset = -back * looking;
+      const CameraCalibrationError calibration = CameraCalibrationError::Fixed({0, 0, 0}, offset);
+      EyeConfig config;
+      config.noise_seed = ++seed;  // another noise draw each time
+      MujocoEye eye(&world_, &arm_, &calibration, config);
+      const core::LocateResult located = eye.Locate("ROCK1");
+      ASSERT_EQ(located.completion, core::Completion::kCompleted) << located.detail;
+      // the nominal calibration places what the moved head sees off by the offset
+      EXPECT_LT(core::Norm(located.location - (truth - offset)), 0.015) << located.detail;
+    }
   }
 }
 
