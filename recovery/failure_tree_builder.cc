@@ -96,7 +96,8 @@ class Builder {
       tree_.fra_rationale = "failed before execution: " + core::ToString(in_.failure);
       return;
     }
-    const core::FraResult fra = RunFra(call);
+    core::FraResult fra = RunFra(call);
+    if (!in_.prune_by_manifestation) fra.implemented = false;
     for (const core::FailureReason& reason : model->failure_reasons) {
       const core::Proposition what = core::Substitute(reason.what, bindings);
       if (IsCondition(reason.kind) && !in_.trace.IsUnverified(in_.failed_node, what)) {

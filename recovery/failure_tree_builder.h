@@ -30,6 +30,10 @@ struct FailureAnalysisInput {
   const core::NodeFailure& failure;
   const std::vector<core::PrimitiveReply>& replies;
   const core::WorldModel& world;
+  // Step 3, pruning by the manifestation with the FRA-ROUTINE. Off: every reason the trace
+  // leaves unverified is kept (the experiment layer's upper-bound policy, told the true cause,
+  // chooses among them; MEND's policies never turn it off).
+  bool prune_by_manifestation = true;
 };
 
 // The analysis input of a recovery context.

@@ -9,25 +9,32 @@ namespace {
 class RoutineTestReader : public OutcomeTestReader {
  public:
   RoutineTestReader(const core::ActionRoutines& routines, const core::MoaInput& input,
-                    core::RecoveryContext& context)
-      : routines_(routines), input_(input), context_(context) {}
+                    core::RecoveryContext& context, const ReadingFilter& filter)
+      : routines_(routines), input_(input), context_(context), filter_(filter) {}
 
   core::TestReading Feedback(std::string_view test) override {
-    return routines_.ReadFeedbackTest(test, input_, context_.world);
+    return Filtered(test, routines_.ReadFeedbackTest(test, input_, context_.world));
   }
   core::TestReading Acquire(std::string_view test) override {
-    return routines_.RunInformationTest(test, input_, context_.gatherer, &context_.world);
+    return Filtered(test,
+                    routines_.RunInformationTest(test, input_, context_.gatherer, &context_.world));
   }
 
  private:
+  core::TestReading Filtered(std::string_view test, core::TestReading reading) const {
+    return filter_ ? filter_(test, std::move(reading)) : reading;
+  }
+
   const core::ActionRoutines& routines_;
   const core::MoaInput& input_;
   core::RecoveryContext& context_;
+  const ReadingFilter& filter_;
 };
 
 }  // namespace
 
-OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context) {
+OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context,
+                                   const ReadingFilter& filter) {
   const core::TraceNode* node = context.trace.Find(context.failed_node);
   const core::ActionRoutines* routines =
       node == nullptr ? nullptr : context.actions.Find(node->call.action);
@@ -41,7 +48,7 @@ OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryCont
   const core::HandFrame failure_hand = context.world.hand().frame;
   context.world.AddFrame({frame, failure_hand});
   const core::MoaInput input{node->call, context.replies, failure_hand, context.failure};
-  RoutineTestReader reader(*routines, input, context);
+  RoutineTestReader reader(*routines, input, context, filter);
   return AnalyseOutcomes(model, reader, node->call.args, frame);
 }
 

@@ -5,7 +5,9 @@
 #ifndef MEND_RECOVERY_MOA_RECOVERY_HANDLER_H_
 #define MEND_RECOVERY_MOA_RECOVERY_HANDLER_H_
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "recovery/fra_recovery_handler.h"
 #include "recovery/multiple_outcome_analysis.h"
@@ -16,7 +18,12 @@ namespace mend::recovery {
 // Runs `model`'s analysis on the failure of `context`: registers the hand at the failure as
 // frame FAILURE-HAND-<node> in the world model (the searches start there, 5.2.4) and reads
 // the tests through the failed action's MOA-ROUTINE, acquiring through the executive.
-OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context);
+// `filter`, when set, sees each test's reading (the test has run) and returns the reading the
+// analysis uses: the experiment layer's upper-bound policy `oracle` answers there from ground
+// truth (tools/campaign/trial/oracle_recovery_handler.h). MEND's policies never set it.
+using ReadingFilter = std::function<core::TestReading(std::string_view test, core::TestReading)>;
+OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context,
+                                   const ReadingFilter& filter = {});
 
 // The patch for an identified outcome: its steps, and the actions they expand to.
 PatchPlan OutcomePatch(const OutcomeAnalysis& analysis, const core::Knowledge& knowledge);

@@ -25,6 +25,7 @@ add_library(mend_sim
   truth/eye_evaluation.cc
   truth/ground_truth.cc
   truth/outcome_labeller.cc
+  truth/failure_witness.cc
   truth/outcome_truth.cc
   truth/task_score.cc
   episodes/outcome_setup.cc

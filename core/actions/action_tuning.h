@@ -12,6 +12,10 @@ struct ActionTuning {
   double open_tolerance = 0.003;
   // A touch sensor reading above this is "activated" (N).
   double touch_threshold = 0.2;
+  // A pad of a GRASP (its squeeze is 9 N a pad, mjcf/README.md) that pressed less than this was
+  // not bearing the object: the grasp held it by one pad and an edge (N). LIFT's FRA-ROUTINE
+  // reads it: an object lost on the way up from a grasp both pads bore slid out of the grip.
+  double bearing_pad_force = 1.0;
   // Fingers this close together have closed on nothing (m).
   double closed_separation = 0.004;
   // GRASP's IN-HAND: the fingers stop no more than this narrower than the object's believed

@@ -40,6 +40,7 @@ class Grasp : public ActionRoutines {
     }
     world->SetAbstractLocation(object, AbstractLocation::InHand());
     world->SetGraspHeight(hand.frame.position[2]);
+    world->SetGraspTouch(hand.left_touch, hand.right_touch);
     ObjectDescriptor& descriptor = world->Object(object);
     descriptor.width = hand.finger_separation;
     descriptor.known_graspable = true;

@@ -2,6 +2,9 @@
 // thesis: PICKUP (2.6, Fig 4.5) ends with GRASP, which leaves the rock on the ground; our
 // PICKUP ends with LIFT so that a pick-up really picks the rock up. COLLECT does not use it:
 // TRANSPORT lifts by itself, and 4.6.5 needs TRANSPORT to be the first motion of a held rock.
+#include <algorithm>
+#include <cstdio>
+
 #include "core/actions/belief_checks.h"
 #include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
@@ -49,7 +52,24 @@ class Lift : public ActionRoutines {
     const FailureReasonRef in_hand = Reason(FailureKind::kPrecondition, "IN-HAND", {rock});
     const FailureReasonRef within = Reason(FailureKind::kPrecondition, "WITHIN-GRASP", {rock});
     if (input.failure.source == FailureSource::kPostcondition) {
-      return FraVerdict({in_hand, within}, {}, "no touch once raised: the object slipped out");
+      // both pads bore on the object when it was grasped: it was between them, and the grip
+      // did not hold it (SLIDE-OUT); one pad hardly pressing: a grasp by an edge, off the
+      // object's centre (WITHIN-GRASP)
+      const HandDescriptor& hand = input.world.hand();
+      const double weaker = std::min(hand.grasp_left_touch, hand.grasp_right_touch);
+      char why[200];
+      if (weaker >= tuning().bearing_pad_force) {
+        std::snprintf(why, sizeof why,
+                      "no touch once raised, from a grasp both pads bore (%.1f / %.1f N): the "
+                      "object slid out of the grip",
+                      hand.grasp_left_touch, hand.grasp_right_touch);
+        return FraVerdict({in_hand, Reason(FailureKind::kOperational, "SLIDE-OUT")}, {}, why);
+      }
+      std::snprintf(why, sizeof why,
+                    "no touch once raised, from a grasp one pad hardly bore (%.1f / %.1f N): "
+                    "the object was held by an edge",
+                    hand.grasp_left_touch, hand.grasp_right_touch);
+      return FraVerdict({in_hand, within}, {}, why);
     }
     const PrimitiveReply* reply = FailedReply(input);
     if (reply == nullptr || !Saturated(*reply)) return ServoOrCollision(input);

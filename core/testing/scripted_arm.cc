@@ -178,6 +178,10 @@ ArmFeedback ScriptedArm::Grasp() {
     }
   }
   CloseOn(kHoldForce, true);
+  if (edge_touch_ >= 0 && left_touch_ > 0) {
+    right_touch_ = edge_touch_;
+    edge_touch_ = -1;
+  }
   return Feedback(Completion::kCompleted);
 }
 

@@ -37,6 +37,9 @@ class ScriptedArm : public ArmUnit {
   // The next MoveTo that carries an object lets it slip out on the way (too heavy or too
   // slippery): the object falls to its support, the fingers close on nothing, touch goes quiet.
   void DropOnNextCarry() { drop_on_next_carry_ = true; }
+  // The next Grasp holds the object by one pad and an edge: the other pad reads only
+  // `weaker_touch` (N) instead of the squeeze's 5 N.
+  void GraspByAnEdgeNext(double weaker_touch) { edge_touch_ = weaker_touch; }
 
   // Counts, for tests and benchmarks.
   int moves() const { return moves_; }
@@ -62,6 +65,7 @@ class ScriptedArm : public ArmUnit {
   std::optional<std::pair<Completion, Vec3>> next_move_fault_;
   bool slip_next_grasp_ = false;
   bool drop_on_next_carry_ = false;
+  double edge_touch_ = -1;  // < 0: none
   int moves_ = 0;
 };
 

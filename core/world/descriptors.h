@@ -50,6 +50,8 @@ struct HandDescriptor {
   double finger_separation = 0;  // m
   double max_separation = 0;     // m, from the ARM
   double grasp_height = 0;       // GRASP-HEIGHT: hand z when the object was grasped
+  // The touch sensors when the object was grasped (N): how each pad bore on it
+  double grasp_left_touch = 0, grasp_right_touch = 0;
 
   // GRASP-STATE and the object it concerns; only WorldModel::SetAbstractLocation sets them.
   GraspState grasp_state() const { return grasp_state_; }

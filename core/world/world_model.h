@@ -34,6 +34,12 @@ class WorldModel {
   // GRASP-HEIGHT: the hand's z when the object was grasped.
   void SetGraspHeight(double z) { hand_.grasp_height = z; }
 
+  // The touch sensors' readings when the object was grasped (N).
+  void SetGraspTouch(double left, double right) {
+    hand_.grasp_left_touch = left;
+    hand_.grasp_right_touch = right;
+  }
+
   //--------------------------------------------------------------------------------------------
   // Objects
 

@@ -69,11 +69,12 @@ struct TrialResult {
 // Called after every physics step (e.g. to record video); may be empty.
 using StepHook = std::function<void(World&)>;
 
-// Called once with the trial's world and the arm's error sources after they are set up and
-// before MEND runs, for code that scores with ground truth while the trial runs (the outcome
-// labeller behind a recovery handler, outcome discovery, which saves and restores both).
-// MEND itself never gets them.
-using WorldReady = std::function<void(World*, ErrorSources*)>;
+// Called once with the trial's world, the arm's error sources and the action servo injector
+// after they are set up and before MEND runs, for code that scores with ground truth while the
+// trial runs (the outcome labeller behind a recovery handler, outcome discovery, which saves
+// and restores the first two; the upper-bound policy oracle, which asks the injector what it
+// has fired). MEND itself never gets them.
+using WorldReady = std::function<void(World*, ErrorSources*, const ActionServoInjector*)>;
 
 // Runs one trial with the JPL action library built from `config.tuning`. Throws ModelError for a
 // scene that does not load or lacks a named element; task failures are data in the result, never

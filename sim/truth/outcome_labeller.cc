@@ -36,29 +36,6 @@ HandAxes Axes(const World& world) {
   return {f.position, {f.sliding, core::Cross(f.approach, f.sliding), f.approach}};
 }
 
-// The half-extent of geom `g` along unit vector `u` about its centre (its support function).
-double Extent(const mjModel* m, const mjData* d, int g, const core::Vec3& u) {
-  const double* s = m->geom_size + 3 * g;
-  const double* r = d->geom_xmat + 9 * g;  // row-major: column i is the geom's axis i
-  double c[3];
-  for (int i = 0; i < 3; ++i) c[i] = std::abs(r[i] * u[0] + r[3 + i] * u[1] + r[6 + i] * u[2]);
-  switch (m->geom_type[g]) {
-    case mjGEOM_BOX:
-      return s[0] * c[0] + s[1] * c[1] + s[2] * c[2];
-    case mjGEOM_SPHERE:
-      return s[0];
-    case mjGEOM_ELLIPSOID:
-      return std::sqrt(s[0] * s[0] * c[0] * c[0] + s[1] * s[1] * c[1] * c[1] +
-                       s[2] * s[2] * c[2] * c[2]);
-    case mjGEOM_CYLINDER:
-      return s[0] * std::sqrt(std::max(0.0, 1 - c[2] * c[2])) + s[1] * c[2];
-    case mjGEOM_CAPSULE:
-      return s[0] + s[1] * c[2];
-    default:
-      return m->geom_rbound[g];
-  }
-}
-
 // Geom `g` in hand coordinates: its span along each hand axis.
 HandSpans InHand(const World& world, const HandAxes& hand, int g) {
   const double* p = world.data()->geom_xpos + 3 * g;
@@ -66,7 +43,7 @@ HandSpans InHand(const World& world, const HandAxes& hand, int g) {
   HandSpans spans;
   for (int i = 0; i < 3; ++i) {
     const double c = core::Dot(offset, hand.axis[i]);
-    const double e = Extent(world.model(), world.data(), g, hand.axis[i]);
+    const double e = TrueGeomShape(world, g).HalfExtent(hand.axis[i]);
     spans[i] = {c - e, c + e};
   }
   return spans;
@@ -122,18 +99,28 @@ Look LookAt(const World& world, const RockBefore& before, const std::string& roc
   // touch, not a grasp)
   const bool reached = ra.lo < tips - kReachPast && ra.hi > look.palm[kApproach].hi;
   look.between = fits && beside_pads && reached;
+  // the hand on the ground: its lowest fingertip down to the level the rock rests on
+  const int rock_geom = m->body_geomadr[look.body];
+  const GeomShape rock_shape = TrueGeomShape(world, rock_geom);
+  const double support = rock_shape.centre[2] - rock_shape.HalfExtent({0, 0, 1});
+  double lowest_tip = 1e9;
+  for (const int pad : {geoms.pad_left, geoms.pad_right}) {
+    const GeomShape shape = TrueGeomShape(world, pad);
+    lowest_tip = std::min(lowest_tip, shape.centre[2] - shape.HalfExtent({0, 0, 1}));
+  }
   const RobotIndex& index = world.index();
   const double separation =
       world.data()->qpos[index.qpos[kFingerLeft]] + world.data()->qpos[index.qpos[kFingerRight]];
-  char text[300];
+  char text[400];
   std::snprintf(text, sizeof text,
                 "; rock centre in hand coordinates (sliding, PISV, approach) (%.1f, %.1f, %.1f) "
                 "mm, half-extent (%.1f, %.1f, %.1f) mm; pad inner faces at %.1f / %.1f mm "
-                "(separation %.1f mm); rock moved %.1f mm, tilted %.0f deg",
+                "(separation %.1f mm); rock moved %.1f mm, tilted %.0f deg; lowest fingertip "
+                "%.1f mm above the rock's support",
                 rs.centre() * 1000, rp.centre() * 1000, ra.centre() * 1000, (rs.hi - rs.lo) * 500,
                 (rp.hi - rp.lo) * 500, (ra.hi - ra.lo) * 500, look.left[kSliding].lo * 1000,
                 look.right[kSliding].hi * 1000, separation * 1000, core::Norm(look.moved) * 1000,
-                look.tilt);
+                look.tilt, (lowest_tip - support) * 1000);
   look.text = DescribeContacts(look.contacts) + text;
   return look;
 }
@@ -183,23 +170,34 @@ OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
                  Format("rock pushed away %.0f mm during the move", pushed * 1000));
   }
   if (!c.other.empty()) return Label("uncatalogued", look, "the arm on the rock: " + c.other);
+  // 5.2.1 classifies "the possible states of the world": the object within grasp is IN-GRASP
+  // whether or not the hand is on the ground ("the hand bumps into the ground because of
+  // overshoot" says why it is erroneous, not what the state is; a servo error that stops the
+  // hand beside the planned frame, still around the rock, is the same state, with the same
+  // recovery). Requiring the ground moved 26 of 187 labels on the standard campaign's seed 1.
   if (look.between) return Label(c.palm ? "PALM-TOUCH" : "IN-GRASP", look);
   // the palm on a rock beside the pads (across the sliding vector the palm is twice as wide):
   // found by outcome discovery; not within grasp, so the thesis's catch-all OUTSIDE-GRASP
   if (c.palm) return Label("OUTSIDE-GRASP", look, "the palm on the rock beside the pads");
   const bool left = OnRock(c.left, look.left, look.rock);
   const bool right = OnRock(c.right, look.right, look.rock);
+  // 5.2.1: "DOUBLE-TOUCH occurs when both fingers contact an object which is wider than the
+  // maximum finger separation" (the hand is open: its pads' inner faces are that far apart)
+  const Span& rs = look.rock[kSliding];
+  const double open = look.left[kSliding].lo - look.right[kSliding].hi;
+  const bool wider = rs.hi - rs.lo > open;
+  if (left && right && !wider) {
+    return Label("uncatalogued", look, "both fingers on a rock narrower than the open hand");
+  }
   if (left && right) return Label("DOUBLE-TOUCH", look);
   // a rock under both fingers that only one rests on: the hand tilted onto that one — still
   // both fingers on a rock too wide for the hand
-  const Span& rs = look.rock[kSliding];
   const bool under_both = (left || right) && rs.lo < look.right[kSliding].centre() &&
                           rs.hi > look.left[kSliding].centre();
-  if (under_both) return Label("DOUBLE-TOUCH", look);
+  if (under_both && wider) return Label("DOUBLE-TOUCH", look);
   // one finger on a rock under the hand's centre and longer than the open hand along the
   // sliding vector: the thesis's Fig 5.8, which looks like LEFT- or RIGHT-TOUCH but cannot be
   // grasped in this orientation (5.2.5: "the object is too large and hence not graspable")
-  const double open = look.left[kSliding].lo - look.right[kSliding].hi;
   if ((left || right) && rs.lo < 0 && rs.hi > 0 && rs.hi - rs.lo > open) {
     return Label("uncatalogued", look,
                  "one finger on a rock longer than the open hand; thesis Fig 5.8");

@@ -64,8 +64,12 @@ RockBefore CaptureRock(const World& world, const std::string& rock_body = "rock1
 // overlapping the pads along PISV, and along the approach reaching kReachPast beyond the
 // fingertips) -> PALM-TOUCH with a palm contact, else IN-GRASP; the palm on it otherwise ->
 // OUTSIDE-GRASP (the palm is wider than the pads: outcome discovery found it); then pads on it
-// (OnRock) -> DOUBLE-, LEFT-, RIGHT-TOUCH, except one finger on a rock under the hand's centre
-// longer than the open hand -> "uncatalogued" (thesis Fig 5.8); none -> OUTSIDE-GRASP. Reads
+// (OnRock) -> DOUBLE-TOUCH when both are and the rock is wider than the open hand along the
+// sliding vector (5.2.1: "both fingers contact an object which is wider than the maximum finger
+// separation"; both on a narrower one -> "uncatalogued"), LEFT-, RIGHT-TOUCH, except one finger
+// on a rock under the hand's centre longer than the open hand -> "uncatalogued" (thesis Fig
+// 5.8); none -> OUTSIDE-GRASP. IN-GRASP does not require the hand on the ground (outcome_
+// labeller.cc says why). Reads
 // the current contacts (after a step or Forward); does not step. Throws ModelError if the model
 // lacks the rock, the pads or the palm.
 OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,

@@ -5,8 +5,10 @@
 namespace mend::sim {
 
 WorldReady OutcomeTruth::Ready() {
-  return [this](World* world, ErrorSources*) {
+  return [this](World* world, ErrorSources*, const ActionServoInjector* injector) {
     world_ = world;
+    injector_ = injector;
+    witness_.Start(world, rock_body_, object_);
     if (mj_name2id(world->model(), mjOBJ_BODY, rock_body_.c_str()) < 0) return;
     start_ = CaptureRock(*world, rock_body_);
     before_grasp_ = start_;
@@ -14,37 +16,23 @@ WorldReady OutcomeTruth::Ready() {
 }
 
 void OutcomeTruth::OnEvent(const core::TraceEvent& event) {
+  witness_.OnEvent(event);
   if (world_ == nullptr || event.kind != core::EventKind::kPrimitiveSent) return;
   if (event.text.rfind("(ARM GRASP", 0) != 0) return;
   if (mj_name2id(world_->model(), mjOBJ_BODY, rock_body_.c_str()) < 0) return;
   before_grasp_ = CaptureRock(*world_, rock_body_);
 }
 
-namespace {
-
-// Whether any robot geom touches body `obstacle` (not the ground, not the rock).
-bool RobotTouches(const World& world, int obstacle, int rock) {
-  const mjModel* m = world.model();
-  const mjData* d = world.data();
-  for (int i = 0; i < d->ncon; ++i) {
-    const int a = m->geom_bodyid[d->contact[i].geom1];
-    const int b = m->geom_bodyid[d->contact[i].geom2];
-    const int other = a == obstacle ? b : b == obstacle ? a : -1;
-    if (other > 0 && other != rock) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 core::RecoveryDecision OutcomeTruth::Recover(core::RecoveryContext& context) {
   const core::TraceNode* node = context.trace.Find(context.failed_node);
   if (node != nullptr && world_ != nullptr) {
-    FailureFacts facts{context.failed_node, node->call.action, false};
-    const int obstacle = mj_name2id(world_->model(), mjOBJ_BODY, "obstacle1");
-    const int rock = mj_name2id(world_->model(), mjOBJ_BODY, rock_body_.c_str());
-    if (obstacle >= 0) facts.touches_obstacle = RobotTouches(*world_, obstacle, rock);
-    facts_.push_back(facts);
+    FailureFacts facts{context.failed_node, node->call.action, false, {}, std::nullopt};
+    facts.witnessed = witness_.AtFailure(context.failed_node);
+    facts.touches_obstacle = witness_.TouchesObstacleNow();
+    if (const core::ObjectDescriptor* object = context.world.FindObject(object_)) {
+      facts.estimate = *object;
+    }
+    facts_.push_back(std::move(facts));
   }
   const bool known =
       world_ != nullptr && mj_name2id(world_->model(), mjOBJ_BODY, rock_body_.c_str()) >= 0;

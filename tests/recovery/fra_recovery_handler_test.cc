@@ -140,16 +140,19 @@ TEST(FraScenarioTest, MultipleExplanationsSeverityPrefersThePreconditionChain) {
 }
 
 // LIFT is ours, not the thesis's; its FRA gives what GRASP's gives (4.6.4): a rock lost on the
-// way up may have been held off-centre, and WITHIN-GRASP leads back to the LOCATION it came
-// from.
-TEST(FraScenarioTest, ARockLostOnTheWayUpLeadsBackToItsLocation) {
+// way up from a grasp one pad hardly bore was held by an edge, off-centre, and WITHIN-GRASP
+// leads back to the LOCATION it came from.
+TEST(FraScenarioTest, ARockLostOnTheWayUpFromAnEdgeGraspLeadsBackToItsLocation) {
   test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
+  scene.arm.GraspByAnEdgeNext(0.3);
   scene.arm.DropOnNextCarry();
   const core::RunResult result = scene.Run("PICKUP", {"ROCK1"});
   ASSERT_FALSE(scene.episodes().empty()) << result.report;
   const RecoveryEpisode& episode = scene.episodes()[0];
   EXPECT_EQ(episode.failed_action, "LIFT(ROCK1)");
-  EXPECT_EQ(episode.tree.fra_rationale, "no touch once raised: the object slipped out");
+  EXPECT_EQ(episode.tree.fra_rationale,
+            "no touch once raised, from a grasp one pad hardly bore (5.0 / 0.3 N): the object "
+            "was held by an edge");
   ASSERT_TRUE(episode.chosen.has_value());
   EXPECT_THAT(ChainText(*episode.chosen),
               ElementsAre("goal IN-HAND(ROCK1) @ LIFT(ROCK1)",
@@ -163,6 +166,28 @@ TEST(FraScenarioTest, ARockLostOnTheWayUpLeadsBackToItsLocation) {
                           "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
   EXPECT_EQ(StatusOf(result, scene.episodes()), TrialStatus::kSuccess) << result.report;
   EXPECT_TRUE(scene.world.FindObject("ROCK1")->held);
+}
+
+// ... and from a grasp both pads bore, the rock was between the fingers and slid out of the
+// grip (too slippery or too heavy for it): LIFT's SLIDE-OUT, corrected as GRASP's is (5.3).
+TEST(FraScenarioTest, ARockLostOnTheWayUpFromAFirmGraspSlidOutOfTheGrip) {
+  test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
+  scene.arm.DropOnNextCarry();
+  const core::RunResult result = scene.Run("PICKUP", {"ROCK1"});
+  ASSERT_FALSE(scene.episodes().empty()) << result.report;
+  const RecoveryEpisode& episode = scene.episodes()[0];
+  EXPECT_EQ(episode.failed_action, "LIFT(ROCK1)");
+  EXPECT_EQ(episode.tree.fra_rationale,
+            "no touch once raised, from a grasp both pads bore (5.0 / 5.0 N): the object slid "
+            "out of the grip");
+  ASSERT_TRUE(episode.chosen.has_value());
+  EXPECT_THAT(ChainText(*episode.chosen), ElementsAre("goal IN-HAND(ROCK1) @ LIFT(ROCK1)",
+                                                      "operational SLIDE-OUT @ LIFT(ROCK1)"));
+  EXPECT_TRUE(episode.alternatives.empty());
+  EXPECT_THAT(episode.patch,
+              ElementsAre("OPEN", "APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)",
+                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
+  EXPECT_EQ(result.status, core::RunStatus::kAchieved) << result.report;
 }
 
 TEST(FraScenarioTest, ConstraintErrorOfAnImmovableRockAbortsForHumanAid) {  // 4.6.5

@@ -1,5 +1,6 @@
 #include "tools/cli/campaign_setup.h"
 
+#include <algorithm>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "sim/physics/scene_stations.h"
 #include "sim/physics/world.h"
 #include "sim/truth/task_score.h"
+#include "tools/campaign/config/config_schema.h"
 #include "tools/campaign/io/data_dir.h"
 #include "tools/campaign/trial/injection_targets.h"
 #include "tools/campaign/trial/outcome_models.h"
@@ -27,9 +29,10 @@ std::vector<std::string> SplitPolicies(const std::string& list) {
   std::string item;
   std::set<std::string> seen;
   while (std::getline(in, item, ',')) {
-    if (!recovery::ParsePolicy(item)) {
+    const std::vector<std::string>& names = campaign::PolicyNames();
+    if (std::find(names.begin(), names.end(), item) == names.end()) {
       std::string known;
-      for (const std::string& p : recovery::PolicyNames()) known += (known.empty() ? "" : ", ") + p;
+      for (const std::string& p : names) known += (known.empty() ? "" : ", ") + p;
       throw UsageError("--policy " + list + ": unknown policy '" + item + "'; expected one of " +
                        known);
     }

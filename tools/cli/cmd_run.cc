@@ -90,7 +90,7 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
                                std::to_string(config.trials) + " trials (0.." +
                                std::to_string(config.trials - 1) + ")");
   }
-  PolicyFromFlag(options.policy);
+  CheckCampaignPolicy(options.policy);
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   Watchers watch(options);
@@ -209,8 +209,10 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
   command->add_option("--video", options->video,
                       "Record the trial from the overview camera (.avi, MJPG)");
   command
-      ->add_option("--policy", options->policy,
-                   "Recovery policy: none, retry, replan, fra, moa or mend")
+      ->add_option(
+          "--policy", options->policy,
+          "Recovery policy: none, retry, replan, fra, moa or mend; with --config also oracle, "
+          "the upper bound told the truth (scoring only)")
       ->capture_default_str();
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
       ->transform(IntegerIn(0, 100))

@@ -1,5 +1,8 @@
 #include "tools/cli/policy_run_text.h"
 
+#include <algorithm>
+
+#include "tools/campaign/config/config_schema.h"
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/pictures/failure_tree_files.h"
 #include "tools/cli/recovery_text.h"
@@ -12,8 +15,21 @@ using campaign::UsageError;
 
 recovery::Policy PolicyFromFlag(const std::string& name) {
   if (auto policy = recovery::ParsePolicy(name)) return *policy;
+  if (name == campaign::kOraclePolicy) {
+    throw UsageError(
+        "--policy oracle: the upper bound is told a campaign trial's truth; run it "
+        "with --config FILE --trial K");
+  }
   std::string known;
   for (const std::string& p : recovery::PolicyNames()) known += (known.empty() ? "" : ", ") + p;
+  throw UsageError("--policy " + name + ": unknown policy; expected one of " + known);
+}
+
+void CheckCampaignPolicy(const std::string& name) {
+  const std::vector<std::string>& names = campaign::PolicyNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const std::string& p : names) known += (known.empty() ? "" : ", ") + p;
   throw UsageError("--policy " + name + ": unknown policy; expected one of " + known);
 }
 
@@ -26,9 +42,8 @@ std::string FormatPolicyRun(const PolicyRun& run) {
   char line[200];
   std::snprintf(line, sizeof line,
                 "status: %s (policy %s; %d primitives, %d nodes, %.1f s simulated)\n",
-                std::string(recovery::TrialStatusName(run.status)).c_str(),
-                std::string(recovery::PolicyName(run.policy)).c_str(), result.run.primitives_sent,
-                result.run.nodes_executed, result.simulated_seconds);
+                std::string(recovery::TrialStatusName(run.status)).c_str(), run.policy.c_str(),
+                result.run.primitives_sent, result.run.nodes_executed, result.simulated_seconds);
   text += line;
   for (const recovery::RecoveryEpisode& episode : run.episodes) {
     if (!episode.outcome) continue;

@@ -13,6 +13,10 @@ namespace mend::tools {
 // The policy named `name`; throws campaign::UsageError listing the policies when there is none.
 recovery::Policy PolicyFromFlag(const std::string& name);
 
+// Checks that `name` is a campaign's policy (campaign::PolicyNames: recovery's and oracle);
+// throws campaign::UsageError listing them when it is not.
+void CheckCampaignPolicy(const std::string& name);
+
 // The final trace, every recovery episode, MEND's report, the status and ground truth.
 std::string FormatPolicyRun(const campaign::PolicyRun& run);
 

@@ -108,6 +108,7 @@ const std::vector<AppendixModel>& Additions() {
        {"rock"},
        {{"OE", "SERVO-ERROR"},
         {"OE", "COLLISION"},
+        {"OE", "SLIDE-OUT"},
         {"CE", "MOVABLE(rock)"},
         {"PE", "IN-HAND(rock)"},
         {"PE", "WITHIN-GRASP(rock)"},

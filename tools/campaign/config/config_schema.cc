@@ -81,7 +81,8 @@ const std::vector<std::string>& PotChannelNames() {
 }
 
 const std::vector<std::string>& PolicyNames() {
-  static const std::vector<std::string> names = {"none", "retry", "replan", "fra", "moa", "mend"};
+  static const std::vector<std::string> names = {"none", "retry", "replan", "fra",
+                                                 "moa",  "mend",  "oracle"};
   return names;
 }
 

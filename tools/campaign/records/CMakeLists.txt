@@ -1,11 +1,9 @@
-# mend_campaign_records: what a trial writes (its JSON record) and the true causes it is
-# scored against.
+# mend_campaign_records: what a trial writes (its JSON record).
 add_library(mend_campaign_records
   policy_run_json.cc
   recovery_json.cc
   trace_json.cc
   trial_record.cc
-  true_causes.cc
 )
 target_include_directories(mend_campaign_records PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mend_campaign_records PUBLIC mend_campaign_trial

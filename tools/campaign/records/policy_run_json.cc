@@ -10,7 +10,7 @@ namespace mend::campaign {
 nlohmann::json PolicyRunToJson(const sim::TrialConfig& config, const PolicyRun& run) {
   nlohmann::json record = TrialToJson(config, run.result);
   record["mend_status"] = record["status"];
-  record["policy"] = std::string(recovery::PolicyName(run.policy));
+  record["policy"] = run.policy;
   record["status"] = std::string(recovery::TrialStatusName(run.status));
   AddRecoverySummary(run.episodes, &record);
   record["true_outcome"] = nullptr;

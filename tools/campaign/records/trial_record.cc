@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/operative/completion.h"
-#include "tools/campaign/records/true_causes.h"
+#include "tools/campaign/trial/true_causes.h"
 
 namespace mend::campaign {
 namespace {
@@ -94,7 +94,7 @@ void VisionCounter::OnEvent(const core::TraceEvent& event) {
 
 json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_calls) {
   json record =
-      Head(sample, std::string(recovery::PolicyName(run.policy)), run.result.fired_injections);
+      Head(sample, run.policy, run.result.fired_injections);
   const bool believed = run.result.run.status == core::RunStatus::kAchieved;
   const bool success = run.result.score.scored && run.result.score.success;
   record["status"] = run.result.fault.empty() ? std::string(recovery::TrialStatusName(run.status))

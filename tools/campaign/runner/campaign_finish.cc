@@ -9,7 +9,7 @@
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/pictures/failure_tree_files.h"
 #include "tools/campaign/pictures/outcome_pictures.h"
-#include "tools/campaign/records/true_causes.h"
+#include "tools/campaign/trial/true_causes.h"
 #include "tools/campaign/report/report.h"
 #include "tools/campaign/runner/campaign_dir.h"
 #include "tools/campaign/runner/campaign_files.h"

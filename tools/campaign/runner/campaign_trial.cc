@@ -54,9 +54,8 @@ CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const st
     VisionCounter vision;
     std::vector<core::ExecutiveObserver*> all = observers;
     all.push_back(&vision);
-    out.run =
-        RunWithPolicy(TrialConfigFor(config, sample, data_dir), knowledge,
-                      *recovery::ParsePolicy(policy), options, all, WithLimits(config, step_hook));
+    out.run = RunWithPolicy(TrialConfigFor(config, sample, data_dir), knowledge, policy, options,
+                            sample, all, WithLimits(config, step_hook));
     out.record = TrialRecord(sample, *out.run, vision.calls());
   } catch (const std::exception& e) {
     out.run.reset();

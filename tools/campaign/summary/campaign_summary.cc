@@ -22,12 +22,14 @@ json RateOrNull(int count, int total) {
 }
 
 // Whether a record's first failure has a true cause only a person can clear: a rock not
-// GRASPABLE or not MOVABLE, or one the grip cannot hold (tools/campaign/records/true_causes.h).
+// GRASPABLE or not MOVABLE, or one the grip cannot hold (tools/campaign/trial/true_causes.h).
 bool NeedsAPerson(const json& record) {
   if (record.at("failures").empty()) return false;
   for (const json& cause : record.at("failures")[0].at("true_causes")) {
     const std::string c = cause;
-    if (c.rfind("GRASPABLE@", 0) == 0 || c.rfind("MOVABLE@", 0) == 0 || c == "SLIDE-OUT@GRASP") {
+    // SLIDE-OUT@LIFT and @TRANSPORT come only from the grip rule (5)
+    if (c.rfind("GRASPABLE@", 0) == 0 || c.rfind("MOVABLE@", 0) == 0 || c == "SLIDE-OUT@GRASP" ||
+        c == "SLIDE-OUT@LIFT" || c == "SLIDE-OUT@TRANSPORT") {
       return true;
     }
   }
@@ -276,7 +278,9 @@ std::string SummaryTable(const json& summary) {
     text += line;
   }
   for (const auto& [name, pair] : summary["paired"].items()) {
-    if (pair["b"] != "none" && !(pair["a"] == "mend")) continue;
+    const bool shown = pair["b"] == "none" || pair["a"] == "mend" ||
+                       (pair["a"] == "oracle" && pair["b"] == "mend");
+    if (!shown) continue;
     std::snprintf(line, sizeof line,
                   "%-16s difference %+6.1f%% [%+6.1f%%, %+6.1f%%], McNemar p %.3g\n", name.c_str(),
                   100 * pair["difference"].get<double>(),

@@ -3,17 +3,23 @@
 #ifndef MEND_TOOLS_CAMPAIGN_TRIAL_POLICY_RUN_H_
 #define MEND_TOOLS_CAMPAIGN_TRIAL_POLICY_RUN_H_
 
+#include <string>
 #include <vector>
 
 #include "recovery/policy.h"
 #include "sim/episodes/trial.h"
 #include "sim/truth/outcome_truth.h"
+#include "tools/campaign/trial/world_sampler.h"
 
 namespace mend::campaign {
 
+// The upper-bound policy that is told the truth (trial/oracle_recovery_handler.h): campaigns
+// and `mend run` only, beside recovery's policies.
+inline constexpr const char* kOraclePolicy = "oracle";
+
 // A trial run under a policy: what MEND did, and the truth kept beside it for scoring.
 struct PolicyRun {
-  recovery::Policy policy = recovery::Policy::kFra;
+  std::string policy = "fra";  // recovery::PolicyName, or kOraclePolicy
   sim::TrialResult result;
   std::vector<recovery::RecoveryEpisode> episodes;
   recovery::TrialStatus status = recovery::TrialStatus::kAborted;
@@ -24,6 +30,15 @@ struct PolicyRun {
 // Runs `config` with a fresh handler for `policy`.
 PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,
                         recovery::Policy policy, const recovery::PolicyOptions& options,
+                        const std::vector<core::ExecutiveObserver*>& observers,
+                        const sim::StepHook& step_hook = {});
+
+// The same for a campaign's trial: `policy` is a recovery policy's name or kOraclePolicy, whose
+// truth at each failure comes from `sample` (the world the trial drew) and physics. Throws
+// std::invalid_argument for another name.
+PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,
+                        const std::string& policy, const recovery::PolicyOptions& options,
+                        const WorldSample& sample,
                         const std::vector<core::ExecutiveObserver*>& observers,
                         const sim::StepHook& step_hook = {});
 

@@ -222,14 +222,14 @@ TEST(CampaignConfigErrorTest, IntegersOutOfRange) {
 }
 
 TEST(CampaignConfigErrorTest, BadPoliciesAndTask) {
-  EXPECT_THAT(Errors("[campaign]\npolicies = [\"none\", \"mnd\", 3, \"none\", \"oracle\"]\n"),
+  EXPECT_THAT(Errors("[campaign]\npolicies = [\"none\", \"mnd\", 3, \"none\", \"perfect\"]\n"),
               ElementsAre("t.toml:2: error: campaign.policies[1]: unknown policy 'mnd'; did you "
                           "mean 'mend'?",
                           "t.toml:2: error: campaign.policies[2]: expected a policy name, got an "
                           "integer",
                           "t.toml:2: error: campaign.policies[3]: policy 'none' is listed twice",
-                          "t.toml:2: error: campaign.policies[4]: unknown policy 'oracle'; "
-                          "expected one of none, retry, replan, fra, moa, mend"));
+                          "t.toml:2: error: campaign.policies[4]: unknown policy 'perfect'; "
+                          "expected one of none, retry, replan, fra, moa, mend, oracle"));
   EXPECT_THAT(Errors("[campaign]\npolicies = []\n"),
               ElementsAre("t.toml:2: error: campaign.policies: needs at least one policy"));
   EXPECT_THAT(Errors("[task]\nplan = \"PIKCUP\"\nrock = \"\"\n"),
@@ -318,8 +318,11 @@ TEST(ShippedCampaignConfigTest, SmokeAndStandardRunEveryPolicy) {
   const CampaignConfig smoke = Shipped("smoke"), standard = Shipped("standard");
   EXPECT_EQ(smoke.trials, 30);
   EXPECT_EQ(standard.trials, 300);
+  EXPECT_THAT(smoke.policies, ElementsAre("none", "retry", "replan", "fra", "moa", "mend"));
+  // and the upper bound told the truth, beside them (tools/campaign/README.md)
+  EXPECT_THAT(standard.policies,
+              ElementsAre("none", "retry", "replan", "fra", "moa", "mend", "oracle"));
   for (const CampaignConfig* c : {&smoke, &standard}) {
-    EXPECT_THAT(c->policies, ElementsAre("none", "retry", "replan", "fra", "moa", "mend"));
     EXPECT_EQ(c->plan, "PICKUP");
     EXPECT_EQ(c->rock, "ROCK1");
   }

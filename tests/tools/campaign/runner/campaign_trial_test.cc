@@ -8,9 +8,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "core/knowledge_loader.h"
-#include "recovery/outcome_model_parser.h"
 #include "sim/physics/world.h"
+#include "tests/tools/campaign/runner/shipped_campaign.h"
 
 namespace mend::campaign {
 namespace {
@@ -18,26 +17,11 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-const std::string kData = MEND_TEST_DATA_DIR;
-
-struct Shipped {
-  core::Knowledge knowledge;
-  recovery::OutcomeModels models;
-  CampaignConfig smoke;
-};
+using testing::kData;
+using testing::Shipped;
 
 const Shipped& Load() {
-  static const Shipped* shipped = [] {
-    auto knowledge = core::LoadDefaultKnowledge(kData);
-    EXPECT_TRUE(knowledge.ok());
-    auto models = recovery::LoadOutcomeModelFiles(recovery::DefaultOutcomeModelFiles(kData),
-                                                  *knowledge.value);
-    std::vector<ConfigError> errors;
-    auto smoke = LoadCampaignConfig(kData + "/bench/campaigns/smoke.toml", &errors);
-    EXPECT_TRUE(smoke.has_value());
-    return new Shipped{std::move(*knowledge.value), std::move(*models.value), *smoke};
-  }();
-  return *shipped;
+  return testing::LoadShipped("smoke.toml");
 }
 
 class CampaignTrialFaultTest : public ::testing::TestWithParam<std::tuple<int, std::string>> {};
@@ -53,8 +37,8 @@ TEST_P(CampaignTrialFaultTest, DivergedPhysicsIsASimErrorWithMujocosWarning) {
       injected = true;
     }
   };
-  const CampaignTrial out = RunCampaignTrial(shipped.smoke, trial, policy, kData, shipped.knowledge,
-                                             &shipped.models, {}, diverge);
+  const CampaignTrial out = RunCampaignTrial(shipped.config, trial, policy, kData,
+                                             shipped.knowledge, &shipped.models, {}, diverge);
   ASSERT_TRUE(injected);
   EXPECT_EQ(out.record["status"], "sim_error");
   EXPECT_EQ(out.record["success"], false);
@@ -66,7 +50,7 @@ TEST_P(CampaignTrialFaultTest, DivergedPhysicsIsASimErrorWithMujocosWarning) {
 TEST_P(CampaignTrialFaultTest, ATrialPastItsSimulatedTimeLimitIsATimeout) {
   const auto& [trial, policy] = GetParam();
   const Shipped& shipped = Load();
-  CampaignConfig config = shipped.smoke;
+  CampaignConfig config = shipped.config;
   config.trial_sim_limit_s = 1.5;
   const CampaignTrial out =
       RunCampaignTrial(config, trial, policy, kData, shipped.knowledge, &shipped.models);
@@ -81,7 +65,7 @@ TEST_P(CampaignTrialFaultTest, ATrialPastItsSimulatedTimeLimitIsATimeout) {
 TEST_P(CampaignTrialFaultTest, ATrialPastItsWallTimeLimitIsATimeout) {
   const auto& [trial, policy] = GetParam();
   const Shipped& shipped = Load();
-  CampaignConfig config = shipped.smoke;
+  CampaignConfig config = shipped.config;
   config.trial_wall_limit_s = 1e-3;
   const CampaignTrial out =
       RunCampaignTrial(config, trial, policy, kData, shipped.knowledge, &shipped.models);
@@ -100,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(SmokeTrials, CampaignTrialFaultTest,
 // SERVO-ERROR; the smoke config's own injections still are, where they ran (several trials).
 TEST(CampaignTrialInjectionTest, AnInjectionIsListedAndScoredOnlyWhereItWasApplied) {
   const Shipped& shipped = Load();
-  CampaignConfig config = shipped.smoke;
+  CampaignConfig config = shipped.config;
   ServoInjection never;
   never.name = "never-runs";
   never.action = "TRANSPORT";

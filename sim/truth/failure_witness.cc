@@ -1,0 +1,155 @@
+#include "sim/truth/failure_witness.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mend::sim {
+namespace {
+
+bool StartsWith(const std::string& text, const std::string& prefix) {
+  return text.rfind(prefix, 0) == 0;
+}
+
+// The estimate in an EYE completion, "[EYE COMPLETED] ROCK1 location (x, y, z) width W height H
+// support S ..." (core/actions/primitive.cc, Describe), as a descriptor; none if it does not
+// read.
+std::optional<core::ObjectDescriptor> ReadEstimate(const std::string& text) {
+  core::ObjectDescriptor estimate;
+  const size_t at = text.find(" location (");
+  if (at == std::string::npos) return std::nullopt;
+  core::Vec3& p = estimate.location;
+  if (std::sscanf(text.c_str() + at, " location (%lf, %lf, %lf) width %lf height %lf support %lf",
+                  &p[0], &p[1], &p[2], &estimate.width, &estimate.height,
+                  &estimate.support_level) != 6) {
+    return std::nullopt;
+  }
+  estimate.located = true;
+  return estimate;
+}
+
+}  // namespace
+
+void FailureWitness::Start(const World* world, const std::string& rock_body,
+                           const std::string& object) {
+  world_ = world;
+  object_ = object;
+  const mjModel* m = world->model();
+  rock_ = mj_name2id(m, mjOBJ_BODY, rock_body.c_str());
+  rock_geom_ = rock_ >= 0 && m->body_geomnum[rock_] > 0 ? m->body_geomadr[rock_] : -1;
+  obstacle_ = mj_name2id(m, mjOBJ_BODY, "obstacle1");
+  hand_ = {mj_name2id(m, mjOBJ_GEOM, "pad_left"), mj_name2id(m, mjOBJ_GEOM, "pad_right"),
+           mj_name2id(m, mjOBJ_GEOM, "palm")};
+  intervals_.clear();
+  touching_ = TouchesObstacleNow();
+  contact_node_ = -1;
+  sent_moveto_ = false;
+  sent_look_relative_ = false;
+  last_look_.reset();
+  last_look_estimate_.reset();
+}
+
+bool FailureWitness::TouchesObstacleNow() const {
+  if (world_ == nullptr || obstacle_ < 0) return false;
+  const mjModel* m = world_->model();
+  const mjData* d = world_->data();
+  for (int i = 0; i < d->ncon; ++i) {
+    const int a = m->geom_bodyid[d->contact[i].geom1];
+    const int b = m->geom_bodyid[d->contact[i].geom2];
+    const int other = a == obstacle_ ? b : b == obstacle_ ? a : -1;
+    if (other > 0 && other != rock_) return true;
+  }
+  return false;
+}
+
+bool FailureWitness::RockInHand() const {
+  if (rock_ < 0 || hand_.pad_left < 0 || hand_.pad_right < 0 || hand_.palm < 0) return false;
+  const HandContacts c = RockContacts(*world_, hand_, rock_);
+  return c.left || c.right || c.palm;
+}
+
+core::Vec3 FailureWitness::RockCentre() const {
+  if (rock_ < 0) return {0, 0, 0};
+  return TrueBodyPosition(*world_, rock_);
+}
+
+void FailureWitness::OnEvent(const core::TraceEvent& event) {
+  if (world_ == nullptr) return;
+  if (event.kind == core::EventKind::kPrimitiveSent) {
+    sent_moveto_ = StartsWith(event.text, "(ARM MOVETO");
+    if (StartsWith(event.text, "(EYE ")) {
+      sent_look_relative_ = StartsWith(event.text, "(EYE LOCATE-RELATIVE-TO-HAND");
+    }
+    if (intervals_.empty() || intervals_.back().node != event.node) {
+      Interval next;
+      next.node = event.node;
+      next.rock_start = RockCentre();
+      if (rock_geom_ >= 0) next.rock_shape = TrueGeomShape(*world_, rock_geom_);
+      intervals_.push_back(next);
+      const bool touching = TouchesObstacleNow();
+      if (!touching) contact_node_ = -1;
+      touching_ = touching;
+    }
+    return;
+  }
+  if (event.kind != core::EventKind::kCompletionReceived || intervals_.empty()) return;
+  // every interval before the current one is "later" than what the current one did
+  const size_t current = intervals_.size() - 1;
+  if (StartsWith(event.text, "[EYE COMPLETED] " + object_ + " ") && rock_geom_ >= 0) {
+    last_look_ = TrueGeomShape(*world_, rock_geom_);
+    last_look_estimate_ = ReadEstimate(event.text);
+    if (last_look_estimate_) {
+      last_look_estimate_->name = object_;
+      last_look_estimate_->located_by = sent_look_relative_ ? "LOCATE-RELATIVE-TO-HAND" : "LOCATE";
+    }
+    for (size_t i = 0; i < current; ++i) intervals_[i].rock_seen_after = true;
+  }
+  if (sent_moveto_ && StartsWith(event.text, "[ARM COMPLETED]") && !RockInHand()) {
+    for (size_t i = 0; i < current; ++i) intervals_[i].hand_replaced = true;
+  }
+}
+
+void FailureWitness::OnStep() {
+  if (world_ == nullptr || intervals_.empty()) return;
+  Interval& now = intervals_.back();
+  const bool touching = TouchesObstacleNow();
+  if (touching && !touching_) {
+    now.contact_began = true;
+    contact_node_ = now.node;
+  }
+  if (!touching) contact_node_ = -1;
+  touching_ = touching;
+  if (rock_ >= 0) {
+    const core::Vec3 p = RockCentre();
+    now.rock_moved =
+        std::max(now.rock_moved, std::hypot(p[0] - now.rock_start[0], p[1] - now.rock_start[1]));
+  }
+}
+
+WitnessedFailure FailureWitness::AtFailure(int node) const {
+  WitnessedFailure failure;
+  failure.rock_at_last_look = last_look_;
+  failure.last_look_estimate = last_look_estimate_;
+  if (!intervals_.empty() && intervals_.back().node == node) {
+    failure.obstacle_contact_began = intervals_.back().contact_began;
+    failure.rock_at_start = intervals_.back().rock_shape;
+  }
+  if (!failure.obstacle_contact_began && contact_node_ != node && TouchesObstacleNow()) {
+    failure.obstacle_contact_from = contact_node_;
+  }
+  for (const Interval& interval : intervals_) {
+    if (interval.node == node || interval.node < 0) continue;
+    const bool pushed = interval.rock_moved > kPushedRock && !interval.rock_seen_after;
+    if (!interval.hand_replaced || pushed) {
+      if (std::find(failure.effects_persist_from.begin(), failure.effects_persist_from.end(),
+                    interval.node) == failure.effects_persist_from.end()) {
+        failure.effects_persist_from.push_back(interval.node);
+      }
+    }
+  }
+  return failure;
+}
+
+}  // namespace mend::sim

@@ -1,0 +1,89 @@
+// Tests for the true-cause rules of tools/campaign/trial/true_causes.cc in physics, on trials
+// of the standard campaign (bench/campaigns/standard.toml, seed 1) under policy mend, several
+// worlds for each rule. Each trial was replayed (`mend run --trial K --policy mend --trace`) and
+// its failures are described where they are asserted on.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "tests/tools/campaign/runner/shipped_campaign.h"
+
+namespace mend::campaign {
+namespace {
+
+using ::testing::Contains;
+using ::testing::Not;
+
+// The failures of trial `trial` under policy mend.
+nlohmann::json Failures(int trial) {
+  return testing::TrialRecordOf("standard.toml", trial, "mend")["failures"];
+}
+
+std::vector<std::string> Causes(const nlohmann::json& failure) {
+  return failure["true_causes"].get<std::vector<std::string>>();
+}
+
+// Rule 7: a MOVE-HAND-TO-GRASP ran the arm into the boulder; the first APPROACH of its recovery
+// saturates (or finds the hand not empty) against it without leaving it. The contact began in
+// MOVE-HAND-TO-GRASP and lasted: it is that action's COLLISION, not APPROACH's. (A later
+// APPROACH that gets free and runs into the boulder again, as in trial 117, is its own.)
+TEST(TrueCausesTrialTest, AContactCarriedIntoApproachIsTheCollisionOfTheActionItBeganIn) {
+  for (const int trial : {68, 117, 248}) {
+    const nlohmann::json failures = Failures(trial);
+    ASSERT_GE(failures.size(), 2u) << "trial " << trial;
+    EXPECT_EQ(failures[0]["action"], "MOVE-HAND-TO-GRASP(ROCK1)") << "trial " << trial;
+    EXPECT_THAT(Causes(failures[0]), Contains("COLLISION@MOVE-HAND-TO-GRASP")) << "trial " << trial;
+    EXPECT_EQ(failures[1]["action"], "APPROACH(ROCK1)") << "trial " << trial;
+    EXPECT_THAT(Causes(failures[1]), Contains("COLLISION@MOVE-HAND-TO-GRASP")) << "trial " << trial;
+    EXPECT_THAT(Causes(failures[1]), Not(Contains("COLLISION@APPROACH"))) << "trial " << trial;
+  }
+}
+
+// Rule 1: an mhtg-lowering servo error put the hand on the ground or the rock; MEND's recovery
+// begins with OPEN, which stops short there. No MOVETO has moved the hand since: the servo
+// error is a cause of the OPEN failure (it was none before the rule said while it persists).
+TEST(TrueCausesTrialTest, AServoErrorIsACauseWhileTheHandItDisplacedStaysWhereItLeftIt) {
+  for (const int trial : {76, 110, 116}) {
+    const nlohmann::json failures = Failures(trial);
+    bool open_failed = false;
+    for (const nlohmann::json& failure : failures) {
+      if (failure["action"] != "OPEN") continue;
+      open_failed = true;
+      EXPECT_THAT(Causes(failure), Contains("SERVO-ERROR@MOVE-HAND-TO-GRASP")) << "trial " << trial;
+    }
+    EXPECT_TRUE(open_failed) << "trial " << trial;
+  }
+}
+
+// Rule 2, per failure: a head 7.3-9.4 cm off along -y put APPROACH over the wrong place and
+// LOCATE-RELATIVE-TO-HAND does not find the rock. The estimate it approached from is LOCATE's,
+// off by as much: LOCATE's INACCURACY (rule 2 was once set only for the grasping actions).
+TEST(TrueCausesTrialTest, ANotFoundAfterAnApproachFromABiasedLocationIsLocatesInaccuracy) {
+  for (const int trial : {92, 121, 153}) {
+    bool not_found = false;
+    for (const nlohmann::json& failure : Failures(trial)) {
+      if (failure["action"] != "LOCATE-RELATIVE-TO-HAND(ROCK1)") continue;
+      not_found = true;
+      EXPECT_EQ(failure["trigger"], "NOT-FOUND") << "trial " << trial;
+      EXPECT_THAT(Causes(failure), Contains("INACCURACY@LOCATE")) << "trial " << trial;
+    }
+    EXPECT_TRUE(not_found) << "trial " << trial;
+  }
+}
+
+// Rule 2, per failure: once LOCATE-RELATIVE-TO-HAND has given the location (which cancels the
+// calibration error), a failure is not LOCATE's inaccuracy whatever the head's offset. Trial
+// 282 (head 9.3 cm off): its first GRASP used LOCATE's estimate, the later ones LRTH's.
+TEST(TrueCausesTrialTest, AfterLocateRelativeToHandTheCalibrationErrorIsNoLongerACause) {
+  const nlohmann::json failures = Failures(282);
+  ASSERT_GE(failures.size(), 2u);
+  EXPECT_THAT(Causes(failures[0]), Contains("INACCURACY@LOCATE"));
+  for (size_t i = 1; i < failures.size(); ++i) {
+    EXPECT_THAT(Causes(failures[i]), Not(Contains("INACCURACY@LOCATE"))) << "failure " << i;
+  }
+}
+
+}  // namespace
+}  // namespace mend::campaign

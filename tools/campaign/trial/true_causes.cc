@@ -1,0 +1,189 @@
+#include "tools/campaign/trial/true_causes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "core/actions/grasp_geometry.h"
+#include "sim/truth/outcome_labeller.h"
+
+namespace mend::campaign {
+namespace {
+
+std::string Bare(const std::string& call) {
+  return call.substr(0, call.find('('));
+}
+
+double Value(const WorldSample& sample, const std::string& key, double fallback = 0) {
+  auto it = sample.values.find(key);
+  return it == sample.values.end() ? fallback : it->second;
+}
+
+double RockMass(const WorldSample& sample) {
+  if (sample.values.count("rock.mass")) return sample.values.at("rock.mass");
+  return kRockDensity * 8 * Value(sample, "rock.half_x") * Value(sample, "rock.half_y") *
+         Value(sample, "rock.half_z");
+}
+
+// The failed action of episode `index` and the node it failed at.
+struct FailureAt {
+  int node = -1;
+  std::string action;
+};
+
+FailureAt Failure(const PolicyRun& run, size_t index) {
+  const recovery::RecoveryEpisode& episode = run.episodes[index];
+  return {episode.failed_node, Bare(episode.failed_action)};
+}
+
+const sim::FailureFacts* FactsAt(const PolicyRun& run, int node) {
+  for (const sim::FailureFacts& facts : run.failure_facts) {
+    if (facts.node == node) return &facts;
+  }
+  return nullptr;
+}
+
+// Rule 1: an injected servo error is a cause of the failure of the node it was injected into;
+// when that node did not fail, of the first failure after it (an untriggered error seen
+// downstream, e.g. GRASP closing on nothing); and of every later failure its effect persists
+// to (sim/truth/failure_witness.h): no MOVETO has completed with the rock out of the hand since
+// its node ended (the hand it displaced is where it left it, or holds what it grasped there),
+// or its node pushed the rock more than 15 mm and no look at the rock has completed since.
+void ServoCauses(const PolicyRun& run, size_t index, std::set<std::string>* causes) {
+  const FailureAt at = Failure(run, index);
+  const sim::FailureFacts* facts = FactsAt(run, at.node);
+  for (const sim::FiredInjection& fired : run.result.fired_injections) {
+    bool failed_there = false;
+    int first_after = -1;
+    for (const recovery::RecoveryEpisode& e : run.episodes) {
+      if (e.failed_node == fired.node) failed_there = true;
+      if (e.failed_node > fired.node && first_after < 0) first_after = e.failed_node;
+    }
+    const bool persists =
+        facts != nullptr && std::count(facts->witnessed.effects_persist_from.begin(),
+                                       facts->witnessed.effects_persist_from.end(), fired.node);
+    if (at.node == fired.node || (!failed_there && at.node == first_after) || persists) {
+      causes->insert("SERVO-ERROR@" + fired.action);
+    }
+  }
+}
+
+}  // namespace
+
+std::string LocateInaccuracy(const core::ObjectDescriptor& estimate, const sim::GeomShape& rock,
+                             double narrow_footprint) {
+  const core::ActionTuning tuning;
+  const double off =
+      std::hypot(estimate.location[0] - rock.centre[0], estimate.location[1] - rock.centre[1]);
+  char text[160];
+  if (off > kGraspMargin) {
+    std::snprintf(text, sizeof text, "centre %.0f mm off horizontally", off * 1000);
+    return text;
+  }
+  const double tips = core::Fingertips(core::GraspFrame(estimate, tuning), tuning)[2];
+  const double half_height = rock.HalfExtent({0, 0, 1});
+  const double bottom = rock.centre[2] - half_height, top = rock.centre[2] + half_height;
+  if (tips < bottom) {
+    std::snprintf(text, sizeof text, "fingertips sent %.0f mm below the rock's bottom",
+                  (bottom - tips) * 1000);
+    return text;
+  }
+  if (tips > top - sim::kReachPast) {
+    std::snprintf(text, sizeof text, "fingertips sent %.0f mm from the rock's top",
+                  (top - tips) * 1000);
+    return text;
+  }
+  const core::Vec3 across = core::HorizontalUnit(estimate.grasp_direction, {0, 1, 0});
+  const double extent = 2 * rock.HalfExtent(across);
+  if (extent > kOpenHand && narrow_footprint <= kOpenHand) {
+    std::snprintf(text, sizeof text, "the rock %.0f mm long across the believed grasp direction",
+                  extent * 1000);
+    return text;
+  }
+  return "";
+}
+
+std::string CauseKey(const recovery::Explanation& explanation) {
+  if (explanation.chain.empty()) return "";
+  const recovery::ChainLink& leaf = explanation.chain.back();
+  return Bare(leaf.reason) + "@" + Bare(leaf.action);
+}
+
+std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& run, size_t index) {
+  std::set<std::string> causes;
+  const FailureAt at = Failure(run, index);
+  ServoCauses(run, index, &causes);
+  const bool grasping = at.action == "APPROACH" || at.action == "MOVE-HAND-TO-GRASP" ||
+                        at.action == "GRASP" || at.action.rfind("SEARCH-", 0) == 0 ||
+                        at.action == "MOVE-HAND-TO-GRASP-PERPENDICULAR";
+  const bool lifting = at.action == "LIFT" || at.action == "TRANSPORT";
+  const sim::FailureFacts* facts = FactsAt(run, at.node);
+  // Rule 2: the estimate of the rock the failed action used (MEND's descriptor at the failure,
+  // from LOCATE or LOCATE-RELATIVE-TO-HAND), against the rock as the look that made it saw it,
+  // beyond what the grasp absorbs, is LOCATION incorrectly provided by that action (its
+  // INACCURACY), for the actions that use the location: the grasping ones, LIFT (a grasp off
+  // the rock's centre) and LOCATE-RELATIVE-TO-HAND (an approach from a wrong location). (2b) An
+  // estimate a search or a bump test made, starting from the last look's, that is off the rock
+  // as it was when the failed action began, while the last look's was off too, is that look's
+  // INACCURACY.
+  const double narrow = 2 * std::min(Value(sample, "rock.half_x"), Value(sample, "rock.half_y"));
+  const bool uses_location =
+      grasping || at.action == "LIFT" || at.action == "LOCATE-RELATIVE-TO-HAND";
+  if (uses_location && facts != nullptr && facts->estimate) {
+    const sim::WitnessedFailure& seen = facts->witnessed;
+    const std::string& by = facts->estimate->located_by;
+    if (by == "LOCATE" || by == "LOCATE-RELATIVE-TO-HAND") {
+      if (seen.rock_at_last_look &&
+          !LocateInaccuracy(*facts->estimate, *seen.rock_at_last_look, narrow).empty()) {
+        causes.insert("INACCURACY@" + by);
+      }
+    } else if (seen.last_look_estimate && seen.rock_at_last_look && seen.rock_at_start) {
+      // an estimate a search or a bump test made from the last look's (2b): that look's
+      // inaccuracy, when both are off
+      core::ObjectDescriptor looked = *facts->estimate;
+      looked.location = seen.last_look_estimate->location;
+      looked.support_level = seen.last_look_estimate->support_level;
+      looked.height = seen.last_look_estimate->height;
+      looked.width = seen.last_look_estimate->width;
+      if (!LocateInaccuracy(looked, *seen.rock_at_last_look, narrow).empty() &&
+          !LocateInaccuracy(*facts->estimate, *seen.rock_at_start, narrow).empty()) {
+        causes.insert("INACCURACY@" + seen.last_look_estimate->located_by);
+      }
+    }
+  }
+  // Rule 3: a rock whose narrower footprint is wider than the open hand is not GRASPABLE.
+  if (grasping && narrow > kOpenHand) causes.insert("GRASPABLE@MOVE-HAND-TO-GRASP");
+  // Rule 4: a wedged rock, or one heavier than the arm lifts, is not MOVABLE.
+  if (lifting && (sample.wedged || RockMass(sample) > kMaxPayload)) {
+    causes.insert("MOVABLE@" + at.action);
+  }
+  // Rule 5: a rock the grip cannot hold against gravity (2 pads x grip force x friction <
+  // weight) slides out of the hand: SLIDE-OUT of the action it slides out in (GRASP, or LIFT or
+  // TRANSPORT, which raise it).
+  const double friction = Value(sample, "rock.friction", 1.5);
+  if ((at.action == "GRASP" || lifting) && 2 * kGripForce * friction < RockMass(sample) * 9.81) {
+    causes.insert("SLIDE-OUT@" + at.action);
+  }
+  // Rule 6: the labeller (sim/truth/outcome_labeller.h) seeing the rock squeezed out of the
+  // closing hand to either side (Fig 5.9) at a GRASP failure is a SLIDE-OUT of GRASP.
+  if (const sim::TrueOutcome* truth = sim::FindTrueOutcome(run.true_outcomes, at.node)) {
+    if (at.action == "GRASP" && truth->label.outcome.rfind("SLIDE-OUT", 0) == 0) {
+      causes.insert("SLIDE-OUT@GRASP");
+    }
+  }
+  // Rule 7: the robot beginning to touch the boulder during the failed action's motion is a
+  // COLLISION of the failed action; a contact that was already there when it began, and lasts
+  // to the failure, is a COLLISION of the action it began in.
+  if (facts != nullptr && facts->witnessed.obstacle_contact_began) {
+    causes.insert("COLLISION@" + at.action);
+  } else if (facts != nullptr && facts->witnessed.obstacle_contact_from >= 0) {
+    if (const core::TraceNode* from =
+            run.result.trace.Find(facts->witnessed.obstacle_contact_from)) {
+      causes.insert("COLLISION@" + from->call.action);
+    }
+  }
+  return {causes.begin(), causes.end()};
+}
+
+}  // namespace mend::campaign
