@@ -139,17 +139,30 @@ TEST(FraScenarioTest, MultipleExplanationsSeverityPrefersThePreconditionChain) {
   EXPECT_TRUE(scene.world.FindObject("ROCK1")->held);
 }
 
+// PICKUP with the rock dropped on the way up, after a grasp whose weaker pad read
+// `weaker_touch` (N; negative: both pads the squeeze's 5 N); the first episode is LIFT's.
+const RecoveryEpisode& LostOnTheWayUp(test::RecoveryScene* scene, double weaker_touch,
+                                      core::RunResult* result) {
+  if (weaker_touch >= 0) scene->arm.GraspByAnEdgeNext(weaker_touch);
+  scene->arm.DropOnNextCarry();
+  *result = scene->Run("PICKUP", {"ROCK1"});
+  EXPECT_FALSE(scene->episodes().empty()) << result->report;
+  static const RecoveryEpisode kNone;
+  if (scene->episodes().empty()) return kNone;
+  EXPECT_EQ(scene->episodes()[0].failed_action, "LIFT(ROCK1)");
+  EXPECT_THAT(scene->episodes()[0].patch,
+              ElementsAre("OPEN", "APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)",
+                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
+  return scene->episodes()[0];
+}
+
 // LIFT is ours, not the thesis's; its FRA gives what GRASP's gives (4.6.4): a rock lost on the
 // way up from a grasp one pad hardly bore was held by an edge, off-centre, and WITHIN-GRASP
 // leads back to the LOCATION it came from.
 TEST(FraScenarioTest, ARockLostOnTheWayUpFromAnEdgeGraspLeadsBackToItsLocation) {
   test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
-  scene.arm.GraspByAnEdgeNext(0.3);
-  scene.arm.DropOnNextCarry();
-  const core::RunResult result = scene.Run("PICKUP", {"ROCK1"});
-  ASSERT_FALSE(scene.episodes().empty()) << result.report;
-  const RecoveryEpisode& episode = scene.episodes()[0];
-  EXPECT_EQ(episode.failed_action, "LIFT(ROCK1)");
+  core::RunResult result;
+  const RecoveryEpisode& episode = LostOnTheWayUp(&scene, 0.3, &result);
   EXPECT_EQ(episode.tree.fra_rationale,
             "no touch once raised, from a grasp one pad hardly bore (5.0 / 0.3 N): the object "
             "was held by an edge");
@@ -161,9 +174,6 @@ TEST(FraScenarioTest, ARockLostOnTheWayUpFromAnEdgeGraspLeadsBackToItsLocation) 
                           "operational INACCURACY @ LOCATE(ROCK1)"));
   // IN-HAND was verified by touch when LIFT started: before WITHIN-GRASP, nothing explained it
   EXPECT_TRUE(episode.alternatives.empty());
-  EXPECT_THAT(episode.patch,
-              ElementsAre("OPEN", "APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)",
-                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
   EXPECT_EQ(StatusOf(result, scene.episodes()), TrialStatus::kSuccess) << result.report;
   EXPECT_TRUE(scene.world.FindObject("ROCK1")->held);
 }
@@ -172,11 +182,8 @@ TEST(FraScenarioTest, ARockLostOnTheWayUpFromAnEdgeGraspLeadsBackToItsLocation) 
 // grip (too slippery or too heavy for it): LIFT's SLIDE-OUT, corrected as GRASP's is (5.3).
 TEST(FraScenarioTest, ARockLostOnTheWayUpFromAFirmGraspSlidOutOfTheGrip) {
   test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
-  scene.arm.DropOnNextCarry();
-  const core::RunResult result = scene.Run("PICKUP", {"ROCK1"});
-  ASSERT_FALSE(scene.episodes().empty()) << result.report;
-  const RecoveryEpisode& episode = scene.episodes()[0];
-  EXPECT_EQ(episode.failed_action, "LIFT(ROCK1)");
+  core::RunResult result;
+  const RecoveryEpisode& episode = LostOnTheWayUp(&scene, -1, &result);
   EXPECT_EQ(episode.tree.fra_rationale,
             "no touch once raised, from a grasp both pads bore (5.0 / 5.0 N): the object slid "
             "out of the grip");
@@ -184,9 +191,6 @@ TEST(FraScenarioTest, ARockLostOnTheWayUpFromAFirmGraspSlidOutOfTheGrip) {
   EXPECT_THAT(ChainText(*episode.chosen), ElementsAre("goal IN-HAND(ROCK1) @ LIFT(ROCK1)",
                                                       "operational SLIDE-OUT @ LIFT(ROCK1)"));
   EXPECT_TRUE(episode.alternatives.empty());
-  EXPECT_THAT(episode.patch,
-              ElementsAre("OPEN", "APPROACH(ROCK1)", "LOCATE-RELATIVE-TO-HAND(ROCK1)",
-                          "MOVE-HAND-TO-GRASP(ROCK1)", "GRASP(ROCK1)", "LIFT(ROCK1)"));
   EXPECT_EQ(result.status, core::RunStatus::kAchieved) << result.report;
 }
 
