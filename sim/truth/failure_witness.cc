@@ -46,6 +46,8 @@ void FailureWitness::Start(const World* world, const std::string& rock_body,
   touching_ = TouchesObstacleNow();
   contact_node_ = -1;
   sent_moveto_ = false;
+  sent_grasp_ = false;
+  grasp_pad_forces_.reset();
   sent_look_relative_ = false;
   last_look_.reset();
   last_look_estimate_.reset();
@@ -79,6 +81,7 @@ void FailureWitness::OnEvent(const core::TraceEvent& event) {
   if (world_ == nullptr) return;
   if (event.kind == core::EventKind::kPrimitiveSent) {
     sent_moveto_ = StartsWith(event.text, "(ARM MOVETO");
+    sent_grasp_ = StartsWith(event.text, "(ARM GRASP");
     if (StartsWith(event.text, "(EYE ")) {
       sent_look_relative_ = StartsWith(event.text, "(EYE LOCATE-RELATIVE-TO-HAND");
     }
@@ -106,9 +109,30 @@ void FailureWitness::OnEvent(const core::TraceEvent& event) {
     }
     for (size_t i = 0; i < current; ++i) intervals_[i].rock_seen_after = true;
   }
+  if (sent_grasp_ && StartsWith(event.text, "[ARM COMPLETED]") && rock_ >= 0) {
+    grasp_pad_forces_ =
+        std::array<double, 2>{PadForceOnRock(hand_.pad_left), PadForceOnRock(hand_.pad_right)};
+  }
   if (sent_moveto_ && StartsWith(event.text, "[ARM COMPLETED]") && !RockInHand()) {
     for (size_t i = 0; i < current; ++i) intervals_[i].hand_replaced = true;
   }
+}
+
+double FailureWitness::PadForceOnRock(int pad) const {
+  if (pad < 0) return 0;
+  const mjModel* m = world_->model();
+  const mjData* d = world_->data();
+  double force = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const bool pad_rock = (c.geom1 == pad && m->geom_bodyid[c.geom2] == rock_) ||
+                          (c.geom2 == pad && m->geom_bodyid[c.geom1] == rock_);
+    if (!pad_rock) continue;
+    mjtNum wrench[6];
+    mj_contactForce(m, d, i, wrench);
+    force += wrench[0];
+  }
+  return force;
 }
 
 void FailureWitness::OnStep() {
@@ -132,6 +156,7 @@ WitnessedFailure FailureWitness::AtFailure(int node) const {
   WitnessedFailure failure;
   failure.rock_at_last_look = last_look_;
   failure.last_look_estimate = last_look_estimate_;
+  failure.grasp_pad_forces = grasp_pad_forces_;
   if (!intervals_.empty() && intervals_.back().node == node) {
     failure.obstacle_contact_began = intervals_.back().contact_began;
     failure.rock_at_start = intervals_.back().rock_shape;

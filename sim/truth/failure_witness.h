@@ -6,6 +6,7 @@
 #ifndef MEND_SIM_TRUTH_FAILURE_WITNESS_H_
 #define MEND_SIM_TRUTH_FAILURE_WITNESS_H_
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ struct WitnessedFailure {
   // The rock when the failed node's first primitive was sent (none for a node that failed
   // before it sent one).
   std::optional<GeomShape> rock_at_start;
+  // The normal force each pad (left, right) pressed on the rock with when the last GRASP
+  // completed (N, from the contacts); none before a GRASP.
+  std::optional<std::array<double, 2>> grasp_pad_forces;
   // The earlier nodes whose effects on the world persist to this failure: since each ended,
   // no MOVETO has completed with the rock out of the hand, or it pushed the rock and no look
   // at the rock has completed since. In execution order.
@@ -74,15 +78,19 @@ class FailureWitness {
 
   bool RockInHand() const;
   core::Vec3 RockCentre() const;
+  // The normal force of the contacts between geom `pad` and the rock now (N).
+  double PadForceOnRock(int pad) const;
 
   const World* world_ = nullptr;
   std::string object_;
   int rock_ = -1, rock_geom_ = -1, obstacle_ = -1;
   HandGeoms hand_;
   std::vector<Interval> intervals_;
-  bool touching_ = false;            // the robot touched the boulder at the last look at contacts
-  int contact_node_ = -1;            // the node in which the present contact began, if any
-  bool sent_moveto_ = false;         // the last primitive sent was an ARM MOVETO
+  bool touching_ = false;     // the robot touched the boulder at the last look at contacts
+  int contact_node_ = -1;     // the node in which the present contact began, if any
+  bool sent_moveto_ = false;  // the last primitive sent was an ARM MOVETO
+  bool sent_grasp_ = false;   // the last primitive sent was an ARM GRASP
+  std::optional<std::array<double, 2>> grasp_pad_forces_;
   bool sent_look_relative_ = false;  // the last EYE primitive sent was LOCATE-RELATIVE-TO-HAND
   std::optional<GeomShape> last_look_;
   std::optional<core::ObjectDescriptor> last_look_estimate_;

@@ -53,6 +53,7 @@ OracleTruth TruthNow(const WorldSample& sample, const sim::OutcomeTruth& truth,
   so_far.episodes = handler.episodes();
   recovery::RecoveryEpisode now;
   now.failed_node = context.failed_node;
+  now.failure = core::ToString(context.failure);
   if (const core::TraceNode* node = context.trace.Find(context.failed_node)) {
     now.failed_action = core::ToString(node->call);
   }

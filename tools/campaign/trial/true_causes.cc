@@ -165,6 +165,18 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
   if ((at.action == "GRASP" || lifting) && 2 * kGripForce * friction < RockMass(sample) * 9.81) {
     causes.insert("SLIDE-OUT@" + at.action);
   }
+  // Rule 8: a rock both pads pressed on when the GRASP before completed (the contacts' normal
+  // forces), lost on the way up (LIFT or TRANSPORT failing IN-HAND), slid out of the grip:
+  // SLIDE-OUT of that action. It catches the marginal grips rule 5's balance passes: the wet
+  // rock (friction 0.08, 0.1 kg) that the pads press with 7.2 N each holds 1.15 N against its
+  // 0.98 N weight and still slips out of MuJoCo's soft contacts on some lifts.
+  const std::string& failure = run.episodes[index].failure;
+  const std::optional<std::array<double, 2>> pads =
+      facts != nullptr ? facts->witnessed.grasp_pad_forces : std::nullopt;
+  if (lifting && failure.rfind("postcondition IN-HAND", 0) == 0 && pads && (*pads)[0] > 0 &&
+      (*pads)[1] > 0) {
+    causes.insert("SLIDE-OUT@" + at.action);
+  }
   // Rule 6: the labeller (sim/truth/outcome_labeller.h) seeing the rock squeezed out of the
   // closing hand to either side (Fig 5.9) at a GRASP failure is a SLIDE-OUT of GRASP.
   if (const sim::TrueOutcome* truth = sim::FindTrueOutcome(run.true_outcomes, at.node)) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -41,12 +42,14 @@ inline const Shipped& LoadShipped(const std::string& config_file) {
   return *shipped;
 }
 
-// The record of trial `trial` of `config_file` under `policy`, as results.jsonl holds it.
+// The record of trial `trial` of `config_file` (with campaign seed `seed`, when given) under
+// `policy`, as results.jsonl holds it.
 inline nlohmann::json TrialRecordOf(const std::string& config_file, int trial,
-                                    const std::string& policy) {
+                                    const std::string& policy, int64_t seed = -1) {
   const Shipped& shipped = LoadShipped(config_file);
-  return RunCampaignTrial(shipped.config, trial, policy, kData, shipped.knowledge, &shipped.models)
-      .record;
+  CampaignConfig config = shipped.config;
+  if (seed >= 0) config.seed = static_cast<uint64_t>(seed);
+  return RunCampaignTrial(config, trial, policy, kData, shipped.knowledge, &shipped.models).record;
 }
 
 }  // namespace mend::campaign::testing

@@ -16,9 +16,9 @@ namespace {
 using ::testing::Contains;
 using ::testing::Not;
 
-// The failures of trial `trial` under policy mend.
-nlohmann::json Failures(int trial) {
-  return testing::TrialRecordOf("standard.toml", trial, "mend")["failures"];
+// The failures of trial `trial` under policy mend (the config's seed 1, or `seed`).
+nlohmann::json Failures(int trial, int64_t seed = -1) {
+  return testing::TrialRecordOf("standard.toml", trial, "mend", seed)["failures"];
 }
 
 std::vector<std::string> Causes(const nlohmann::json& failure) {
@@ -82,6 +82,25 @@ TEST(TrueCausesTrialTest, AfterLocateRelativeToHandTheCalibrationErrorIsNoLonger
   EXPECT_THAT(Causes(failures[0]), Contains("INACCURACY@LOCATE"));
   for (size_t i = 1; i < failures.size(); ++i) {
     EXPECT_THAT(Causes(failures[i]), Not(Contains("INACCURACY@LOCATE"))) << "failure " << i;
+  }
+}
+
+// Rule 8: the wet rock of the slippery-rock variant (friction 0.08, 0.1 kg) passes rule 5's
+// balance (the pads' 7.2 N each hold 1.15 N against 0.98 N) yet slips out of the pads on the way
+// up; both pads pressed on it at the GRASP, so it slid out of the grip: SLIDE-OUT@LIFT, which
+// LIFT's FRA-ROUTINE also names (seed 1's trials 103 and 151, seed 31's 84, 92 and 123).
+TEST(TrueCausesTrialTest, ARockLostOnTheWayUpFromBothPadsSlidOutOfTheGrip) {
+  const std::vector<std::pair<int, int64_t>> trials = {
+      {103, -1}, {151, -1}, {84, 31}, {92, 31}, {123, 31}};
+  for (const auto& [trial, seed] : trials) {
+    bool lost = false;
+    for (const nlohmann::json& failure : Failures(trial, seed)) {
+      if (failure["action"] != "LIFT(ROCK1)") continue;
+      lost = true;
+      EXPECT_THAT(Causes(failure), Contains("SLIDE-OUT@LIFT")) << "trial " << trial;
+      EXPECT_EQ(failure["explanation"]["kind"], "SLIDE-OUT@LIFT") << "trial " << trial;
+    }
+    EXPECT_TRUE(lost) << "trial " << trial << " (seed " << seed << ")";
   }
 }
 
