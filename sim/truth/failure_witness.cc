@@ -90,10 +90,11 @@ void FailureWitness::OnEvent(const core::TraceEvent& event) {
       next.node = event.node;
       next.rock_start = RockCentre();
       if (rock_geom_ >= 0) next.rock_shape = TrueGeomShape(*world_, rock_geom_);
-      intervals_.push_back(next);
       const bool touching = TouchesObstacleNow();
       if (!touching) contact_node_ = -1;
       touching_ = touching;
+      next.contact_carried_from = touching ? contact_node_ : -1;
+      intervals_.push_back(next);
     }
     return;
   }
@@ -163,6 +164,9 @@ WitnessedFailure FailureWitness::AtFailure(int node) const {
   }
   if (!failure.obstacle_contact_began && contact_node_ != node && TouchesObstacleNow()) {
     failure.obstacle_contact_from = contact_node_;
+  } else if (!failure.obstacle_contact_began && !intervals_.empty() &&
+             intervals_.back().node == node) {
+    failure.obstacle_contact_from = intervals_.back().contact_carried_from;
   }
   for (const Interval& interval : intervals_) {
     if (interval.node == node || interval.node < 0) continue;

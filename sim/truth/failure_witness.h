@@ -28,9 +28,10 @@ struct WitnessedFailure {
   // A contact between the robot and the boulder began during the node's motion (from its
   // first primitive to the failure); one that was already there at its start does not count.
   bool obstacle_contact_began = false;
-  // Otherwise, when the robot touches the boulder at the failure in a contact that began in an
-  // earlier node and has lasted since: that node (e.g. a MOVE-HAND-TO-GRASP that ran into the
-  // boulder, before an APPROACH that could not get away from it); -1 if none.
+  // Otherwise, when a contact that began in an earlier node and lasted into the failed node's
+  // motion (there when its first primitive was sent), or to the failure, touches the boulder:
+  // that node (e.g. a MOVE-HAND-TO-GRASP that ran into the boulder, before an APPROACH that
+  // could not get away from it, or only just did); -1 if none.
   int obstacle_contact_from = -1;
   // The rock as the last completed look at it (LOCATE or LOCATE-RELATIVE-TO-HAND) saw it, and
   // what that look estimated (location, width, height, support level; located_by the look).
@@ -74,6 +75,7 @@ class FailureWitness {
     bool hand_replaced = false;           // a later MOVETO completed with the rock out of the hand
     bool rock_seen_after = false;         // a later look at the rock completed
     bool contact_began = false;           // a robot-boulder contact began in it
+    int contact_carried_from = -1;        // the node of a contact there at its start
   };
 
   bool RockInHand() const;

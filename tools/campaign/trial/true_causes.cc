@@ -185,8 +185,8 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
     }
   }
   // Rule 7: the robot beginning to touch the boulder during the failed action's motion is a
-  // COLLISION of the failed action; a contact that was already there when it began, and lasts
-  // to the failure, is a COLLISION of the action it began in.
+  // COLLISION of the failed action; a contact that was already there when it began (and lasted
+  // into it or to the failure) is a COLLISION of the action it began in.
   if (facts != nullptr && facts->witnessed.obstacle_contact_began) {
     causes.insert("COLLISION@" + at.action);
   } else if (facts != nullptr && facts->witnessed.obstacle_contact_from >= 0) {

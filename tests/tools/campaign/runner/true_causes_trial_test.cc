@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tests/tools/campaign/runner/shipped_campaign.h"
@@ -38,6 +39,20 @@ TEST(TrueCausesTrialTest, AContactCarriedIntoApproachIsTheCollisionOfTheActionIt
     EXPECT_EQ(failures[1]["action"], "APPROACH(ROCK1)") << "trial " << trial;
     EXPECT_THAT(Causes(failures[1]), Contains("COLLISION@MOVE-HAND-TO-GRASP")) << "trial " << trial;
     EXPECT_THAT(Causes(failures[1]), Not(Contains("COLLISION@APPROACH"))) << "trial " << trial;
+  }
+}
+
+// ... and a contact that was there when an APPROACH began counts though the arm got free
+// before the APPROACH failed (seed 47: trial 147's second failure, 247's third; seed 2: 229's
+// fourth).
+TEST(TrueCausesTrialTest, AContactCarriedIntoTheMotionCountsThoughItEndedBeforeTheFailure) {
+  const std::vector<std::tuple<int, int64_t, size_t>> failures = {
+      {147, 47, 1}, {247, 47, 2}, {229, 2, 3}};
+  for (const auto& [trial, seed, index] : failures) {
+    const nlohmann::json all = Failures(trial, seed);
+    ASSERT_GT(all.size(), index) << "trial " << trial;
+    EXPECT_EQ(all[index]["action"], "APPROACH(ROCK1)") << "trial " << trial;
+    EXPECT_THAT(Causes(all[index]), Contains("COLLISION@MOVE-HAND-TO-GRASP")) << "trial " << trial;
   }
 }
 
