@@ -26,6 +26,7 @@ add_library(mend_sim
   truth/ground_truth.cc
   truth/outcome_labeller.cc
   truth/failure_witness.cc
+  truth/rock_visibility.cc
   truth/outcome_truth.cc
   truth/task_score.cc
   episodes/outcome_setup.cc

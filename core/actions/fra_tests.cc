@@ -103,16 +103,46 @@ bool TouchFelt(const ArmFeedback& feedback, const ActionTuning& tuning) {
          feedback.right_touch > tuning.touch_threshold;
 }
 
-bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning) {
-  const PrimitiveReply* failed = FailedReply(input);
-  if (failed == nullptr) return false;
-  const Vec3& end = failed->arm.hand.position;
+namespace {
+
+// Where the hand was when the failed primitive began: at the end of the action's previous ARM
+// primitive or, for its first, at GRASP-HEIGHT (the carrying actions start where GRASP left
+// the hand; only the height is known, so `height_only`).
+struct MotionStart {
+  Vec3 position{0, 0, 0};
+  bool height_only = false;
+};
+
+MotionStart StartOfFailedPrimitive(const AnalysisInput& input) {
   for (std::size_t i = input.replies.size() - 1; i-- > 0;) {
     const PrimitiveReply& earlier = input.replies[i];
     if (IsEyePrimitive(earlier.request.kind)) continue;
-    return Norm(end - earlier.arm.hand.position) > tuning.unmoved_tolerance;
+    return {earlier.arm.hand.position, false};
   }
-  return std::fabs(end[2] - input.world.hand().grasp_height) > tuning.unmoved_tolerance;
+  return {{0, 0, input.world.hand().grasp_height}, true};
+}
+
+double Displacement(const Vec3& end, const MotionStart& start) {
+  return start.height_only ? std::fabs(end[2] - start.position[2]) : Norm(end - start.position);
+}
+
+}  // namespace
+
+bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning) {
+  const PrimitiveReply* failed = FailedReply(input);
+  if (failed == nullptr) return false;
+  return Displacement(failed->arm.hand.position, StartOfFailedPrimitive(input)) >
+         tuning.unmoved_tolerance;
+}
+
+double GripSlip(const AnalysisInput& input, const ActionTuning& tuning) {
+  const PrimitiveReply* failed = FailedReply(input);
+  const ObjectDescriptor* object =
+      input.call.args.empty() ? nullptr : input.world.FindObject(input.call.args[0]);
+  if (failed == nullptr || object == nullptr) return 0;
+  const double fingertips =
+      StartOfFailedPrimitive(input).position[2] - tuning.fingertip_beyond_grasp;
+  return std::max(0.0, object->support_level + object->height - fingertips);
 }
 
 std::string Millimetres(double metres) {
@@ -129,12 +159,18 @@ std::string Radians(double radians) {
 
 std::string HeldMotion::Describe() const {
   return std::string("SATURATION; touch sensors ") + (touch ? "active" : "inactive") +
-         "; the hand " + (moved ? "moved" : "has not moved");
+         "; the hand " + (moved ? "moved" : "has not moved") + " (" + Millimetres(displacement) +
+         (moved ? " > " : " <= ") + Millimetres(slip_allowance) + " the grip can slip)";
 }
 
 HeldMotion ReadHeldMotion(const PrimitiveReply& reply, const AnalysisInput& input,
                           const ActionTuning& tuning) {
-  return {TouchFelt(reply.arm, tuning), HandMoved(input, tuning)};
+  HeldMotion held;
+  held.touch = TouchFelt(reply.arm, tuning);
+  held.slip_allowance = std::max(tuning.unmoved_tolerance, GripSlip(input, tuning));
+  held.displacement = Displacement(reply.arm.hand.position, StartOfFailedPrimitive(input));
+  held.moved = held.displacement > held.slip_allowance;
+  return held;
 }
 
 }  // namespace mend::core

@@ -62,7 +62,7 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   ActionServoInjector injector(&arm_errors, config.action_servo_injections);
   executive.AddObserver(&injector);
   for (core::ExecutiveObserver* observer : observers) executive.AddObserver(observer);
-  if (world_ready) world_ready(&world, &arm_errors, &injector);
+  if (world_ready) world_ready(&world, &arm_errors, &injector, &camera_error);
   const std::vector<core::StationDescriptor> stations =
       SurveyStations(SceneStations(world.model()), config.station_survey,
                      StreamSeed(config.seed, RandomStream::kStationSurvey));

@@ -69,12 +69,14 @@ struct TrialResult {
 // Called after every physics step (e.g. to record video); may be empty.
 using StepHook = std::function<void(World&)>;
 
-// Called once with the trial's world, the arm's error sources and the action servo injector
-// after they are set up and before MEND runs, for code that scores with ground truth while the
-// trial runs (the outcome labeller behind a recovery handler, outcome discovery, which saves
-// and restores the first two; the upper-bound policy oracle, which asks the injector what it
-// has fired). MEND itself never gets them.
-using WorldReady = std::function<void(World*, ErrorSources*, const ActionServoInjector*)>;
+// Called once with the trial's world, the arm's error sources, the action servo injector and
+// the camera calibration error after they are set up and before MEND runs, for code that
+// scores with ground truth while the trial runs (the outcome labeller behind a recovery
+// handler, outcome discovery, which saves and restores the first two; the upper-bound policy
+// oracle, which asks the injector what it has fired; the failure witness, which needs the
+// cameras' true poses). MEND itself never gets them.
+using WorldReady = std::function<void(World*, ErrorSources*, const ActionServoInjector*,
+                                      const CameraCalibrationError*)>;
 
 // Runs one trial with the JPL action library built from `config.tuning`. Throws ModelError for a
 // scene that does not load or lacks a named element; task failures are data in the result, never

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/truth/rock_visibility.h"
+
 namespace mend::sim {
 namespace {
 
@@ -33,8 +35,9 @@ std::optional<core::ObjectDescriptor> ReadEstimate(const std::string& text) {
 }  // namespace
 
 void FailureWitness::Start(const World* world, const std::string& rock_body,
-                           const std::string& object) {
+                           const std::string& object, const CameraCalibrationError* camera_error) {
   world_ = world;
+  camera_error_ = camera_error;
   object_ = object;
   const mjModel* m = world->model();
   rock_ = mj_name2id(m, mjOBJ_BODY, rock_body.c_str());
@@ -49,6 +52,7 @@ void FailureWitness::Start(const World* world, const std::string& rock_body,
   sent_grasp_ = false;
   grasp_pad_forces_.reset();
   sent_look_relative_ = false;
+  sent_look_ = false;
   last_look_.reset();
   last_look_estimate_.reset();
 }
@@ -82,6 +86,7 @@ void FailureWitness::OnEvent(const core::TraceEvent& event) {
   if (event.kind == core::EventKind::kPrimitiveSent) {
     sent_moveto_ = StartsWith(event.text, "(ARM MOVETO");
     sent_grasp_ = StartsWith(event.text, "(ARM GRASP");
+    sent_look_ = StartsWith(event.text, "(EYE LOCATE");
     if (StartsWith(event.text, "(EYE ")) {
       sent_look_relative_ = StartsWith(event.text, "(EYE LOCATE-RELATIVE-TO-HAND");
     }
@@ -117,6 +122,25 @@ void FailureWitness::OnEvent(const core::TraceEvent& event) {
   if (sent_moveto_ && StartsWith(event.text, "[ARM COMPLETED]") && !RockInHand()) {
     for (size_t i = 0; i < current; ++i) intervals_[i].hand_replaced = true;
   }
+}
+
+std::array<double, 2> FailureWitness::RockHidden() const {
+  const mjData* d = world_->data();
+  const int cameras[2] = {world_->index().eye_left, world_->index().eye_right};
+  std::array<core::Vec3, 2> at;
+  if (camera_error_ != nullptr && !camera_error_->none()) {
+    const std::array<render::CameraPose, 2> poses =
+        camera_error_->TruePoses(d, cameras[0], cameras[1]);
+    at = {poses[0].position, poses[1].position};
+  } else {
+    for (int i = 0; i < 2; ++i) {
+      at[i] = {d->cam_xpos[3 * cameras[i]], d->cam_xpos[3 * cameras[i] + 1],
+               d->cam_xpos[3 * cameras[i] + 2]};
+    }
+  }
+  const GeomShape rock = TrueGeomShape(*world_, rock_geom_);
+  return {HiddenByRobot(*world_, rock, rock_geom_, at[0], cameras[0]),
+          HiddenByRobot(*world_, rock, rock_geom_, at[1], cameras[1])};
 }
 
 double FailureWitness::PadForceOnRock(int pad) const {
@@ -158,6 +182,9 @@ WitnessedFailure FailureWitness::AtFailure(int node) const {
   failure.rock_at_last_look = last_look_;
   failure.last_look_estimate = last_look_estimate_;
   failure.grasp_pad_forces = grasp_pad_forces_;
+  if (sent_look_ && rock_geom_ >= 0 && !intervals_.empty() && intervals_.back().node == node) {
+    failure.rock_hidden = RockHidden();
+  }
   if (!intervals_.empty() && intervals_.back().node == node) {
     failure.obstacle_contact_began = intervals_.back().contact_began;
     failure.rock_at_start = intervals_.back().rock_shape;

@@ -13,6 +13,7 @@
 
 #include "core/exec/trace_event.h"
 #include "core/world/descriptors.h"
+#include "sim/errors/camera_calibration_error.h"
 #include "sim/physics/contacts.h"
 #include "sim/physics/world.h"
 #include "sim/truth/ground_truth.h"
@@ -47,6 +48,10 @@ struct WitnessedFailure {
   // no MOVETO has completed with the rock out of the hand, or it pushed the rock and no look
   // at the rock has completed since. In execution order.
   std::vector<int> effects_persist_from;
+  // When the failed node's last primitive was a look (LOCATE, LOCATE-RELATIVE-TO-HAND): the
+  // fraction of the rock the robot's own body hid from the left and the right camera, at their
+  // true poses, as the look was taken (sim/truth/rock_visibility.h).
+  std::optional<std::array<double, 2>> rock_hidden;
 };
 
 class FailureWitness {
@@ -54,7 +59,9 @@ class FailureWitness {
   // Watches `world` (not owned); `rock_body` is the rock the trial's task concerns and `object`
   // MEND's name for it (e.g. "rock1", "ROCK1"). A model without the rock or the boulder
   // leaves those facts empty.
-  void Start(const World* world, const std::string& rock_body, const std::string& object);
+  // `camera_error` (not owned; may be null: none) gives the cameras' true poses.
+  void Start(const World* world, const std::string& rock_body, const std::string& object,
+             const CameraCalibrationError* camera_error = nullptr);
 
   void OnEvent(const core::TraceEvent& event);
   void OnStep();
@@ -80,10 +87,14 @@ class FailureWitness {
 
   bool RockInHand() const;
   core::Vec3 RockCentre() const;
+  // The fraction of the rock the robot hides from each camera now (RockHidden in
+  // WitnessedFailure).
+  std::array<double, 2> RockHidden() const;
   // The normal force of the contacts between geom `pad` and the rock now (N).
   double PadForceOnRock(int pad) const;
 
   const World* world_ = nullptr;
+  const CameraCalibrationError* camera_error_ = nullptr;
   std::string object_;
   int rock_ = -1, rock_geom_ = -1, obstacle_ = -1;
   HandGeoms hand_;
@@ -94,6 +105,7 @@ class FailureWitness {
   bool sent_grasp_ = false;   // the last primitive sent was an ARM GRASP
   std::optional<std::array<double, 2>> grasp_pad_forces_;
   bool sent_look_relative_ = false;  // the last EYE primitive sent was LOCATE-RELATIVE-TO-HAND
+  bool sent_look_ = false;           // the last primitive sent was an EYE look
   std::optional<GeomShape> last_look_;
   std::optional<core::ObjectDescriptor> last_look_estimate_;
 };

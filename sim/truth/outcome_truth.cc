@@ -5,10 +5,11 @@
 namespace mend::sim {
 
 WorldReady OutcomeTruth::Ready() {
-  return [this](World* world, ErrorSources*, const ActionServoInjector* injector) {
+  return [this](World* world, ErrorSources*, const ActionServoInjector* injector,
+                const CameraCalibrationError* camera_error) {
     world_ = world;
     injector_ = injector;
-    witness_.Start(world, rock_body_, object_);
+    witness_.Start(world, rock_body_, object_, camera_error);
     if (mj_name2id(world->model(), mjOBJ_BODY, rock_body_.c_str()) < 0) return;
     start_ = CaptureRock(*world, rock_body_);
     before_grasp_ = start_;

@@ -210,7 +210,9 @@ TEST(FraScenarioTest, ConstraintErrorOfAnImmovableRockAbortsForHumanAid) {  // 4
   EXPECT_EQ(episode.decision, Decision::kHumanAid);
   EXPECT_EQ(episode.why,
             "constraint MOVABLE(ROCK2) of TRANSPORT(ROCK2, STATION1) cannot be made true by MEND");
-  EXPECT_EQ(episode.tree.fra_rationale, "SATURATION; touch sensors active; the hand has not moved");
+  EXPECT_EQ(episode.tree.fra_rationale,
+            "SATURATION; touch sensors active; the hand has not moved (0.0 mm <= 30.0 mm the grip "
+            "can slip)");
   EXPECT_THAT(result.report, HasSubstr("cannot be made true by MEND: human aid requested."));
 }
 

@@ -199,7 +199,10 @@ TEST(TransportFraTest, TouchStillOnAndTheHandUnmovedLeaveOnlyMovable) {  // 4.6.
   c.replies = {MoveReply({0.45, -0.15, 0.17}, {0.45, -0.15, 0.025}, Completion::kSaturation, 5)};
   const FraResult result = c.Run("TRANSPORT", {"ROCK2", "STATION1"});
   EXPECT_EQ(Verdict(result), "possible: MOVABLE(ROCK2) | unlikely: ");
-  EXPECT_EQ(result.rationale, "SATURATION; touch sensors active; the hand has not moved");
+  // ROCK2 is not in the world model: nothing to slip along, the bare 1 cm
+  EXPECT_EQ(result.rationale,
+            "SATURATION; touch sensors active; the hand has not moved (5.0 mm <= 10.0 mm the grip "
+            "can slip)");
 }
 
 TEST(TransportFraTest, NoTouchAndAMovedHandLeaveEverythingButTheStation) {
@@ -231,6 +234,31 @@ TEST(LiftFraTest, AnImmovableRockSaturatesWithTheTouchOnAndTheHandUnmoved) {
   EXPECT_EQ(Verdict(c.Run("LIFT", {"ROCK1"})), "possible: MOVABLE(ROCK1) | unlikely: ");
   c.replies = {MoveReply({0.5, 0, 0.17}, {0.5, 0, 0.1}, Completion::kSaturation, 5)};
   EXPECT_EQ(Verdict(c.Run("LIFT", {"ROCK1"})), "possible: COLLISION | unlikely: ");
+}
+
+// A rock too heavy to lift lets the hand rise while the pads slide up its sides: the hand has
+// not carried it until the fingertips (25 mm below the grasp centre, at 2 cm) pass its believed
+// top (4 cm): 45 mm. Rises of 3-42 mm were measured in physics (core/actions/fra_tests.h).
+TEST(LiftFraTest, AHandRisingNoFartherThanThePadsCanSlipHasNotMoved) {
+  struct Case {
+    double end_height;
+    const char* verdict;
+    const char* rationale;
+  };
+  const Case cases[] = {
+      {0.05, "possible: MOVABLE(ROCK1) | unlikely: ",
+       "SATURATION; touch sensors active; the hand has not moved (30.0 mm <= 45.0 mm the grip can "
+       "slip)"},
+      {0.066, "possible: COLLISION | unlikely: ",
+       "SATURATION; touch sensors active; the hand moved (46.0 mm > 45.0 mm the grip can slip)"}};
+  FraCase c;
+  c.world.SetGraspHeight(0.02);
+  for (const Case& test : cases) {
+    c.replies = {MoveReply({0.5, 0, 0.17}, {0.5, 0, test.end_height}, Completion::kSaturation, 5)};
+    const FraResult result = c.Run("LIFT", {"ROCK1"});
+    EXPECT_EQ(Verdict(result), test.verdict) << test.end_height;
+    EXPECT_EQ(result.rationale, test.rationale) << test.end_height;
+  }
 }
 
 TEST(MotionFraTest, PlainMovesSplitServoErrorAndCollisionOnSaturation) {

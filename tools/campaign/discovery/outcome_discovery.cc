@@ -34,10 +34,10 @@ DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoveryS
   const sim::TrialConfig trial = TrialConfigFor(config, sample.world, data_dir);
   DiscoveryHandler handler(model, "rock1", snapshot_wanted, chain);
   try {
-    const sim::TrialResult result =
-        sim::RunTrial(trial, knowledge, handler, {&handler}, {},
-                      [&](sim::World* world, sim::ErrorSources* errors,
-                          const sim::ActionServoInjector*) { handler.SetWorld(world, errors); });
+    const sim::TrialResult result = sim::RunTrial(
+        trial, knowledge, handler, {&handler}, {},
+        [&](sim::World* world, sim::ErrorSources* errors, const sim::ActionServoInjector*,
+            const sim::CameraCalibrationError*) { handler.SetWorld(world, errors); });
     record.fault = result.fault;
     if (handler.observation().chain)
       handler.mutable_observation().chain->lifted = result.score.success;

@@ -104,13 +104,25 @@ std::string LocateInaccuracy(const core::ObjectDescriptor& estimate, const sim::
   return "";
 }
 
+std::string WidthInaccuracy(const core::ObjectDescriptor& estimate, double narrow_footprint) {
+  const core::ActionTuning tuning;
+  if (estimate.width - narrow_footprint <= tuning.in_hand_width_tolerance) return "";
+  char text[120];
+  std::snprintf(text, sizeof text, "width %.0f mm believed, %.0f mm between the pads",
+                estimate.width * 1000, narrow_footprint * 1000);
+  return text;
+}
+
 std::string CauseKey(const recovery::Explanation& explanation) {
   if (explanation.chain.empty()) return "";
   const recovery::ChainLink& leaf = explanation.chain.back();
   return Bare(leaf.reason) + "@" + Bare(leaf.action);
 }
 
-std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& run, size_t index) {
+namespace {
+
+// Rules 1-8 for failure `index`, from what happened at and before its node.
+std::set<std::string> DirectCauses(const WorldSample& sample, const PolicyRun& run, size_t index) {
   std::set<std::string> causes;
   const FailureAt at = Failure(run, index);
   ServoCauses(run, index, &causes);
@@ -123,7 +135,8 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
   // from LOCATE or LOCATE-RELATIVE-TO-HAND), against the rock as the look that made it saw it,
   // beyond what the grasp absorbs, is LOCATION incorrectly provided by that action (its
   // INACCURACY), for the actions that use the location: the grasping ones, LIFT (a grasp off
-  // the rock's centre) and LOCATE-RELATIVE-TO-HAND (an approach from a wrong location). (2b) An
+  // the rock's centre) and LOCATE-RELATIVE-TO-HAND (an approach from a wrong location); for
+  // GRASP also a width so much too wide that its IN-HAND check fails on the rock held. (2b) An
   // estimate a search or a bump test made, starting from the last look's, that is off the rock
   // as it was when the failed action began, while the last look's was off too, is that look's
   // INACCURACY.
@@ -135,7 +148,8 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
     const std::string& by = facts->estimate->located_by;
     if (by == "LOCATE" || by == "LOCATE-RELATIVE-TO-HAND") {
       if (seen.rock_at_last_look &&
-          !LocateInaccuracy(*facts->estimate, *seen.rock_at_last_look, narrow).empty()) {
+          (!LocateInaccuracy(*facts->estimate, *seen.rock_at_last_look, narrow).empty() ||
+           (at.action == "GRASP" && !WidthInaccuracy(*facts->estimate, narrow).empty()))) {
         causes.insert("INACCURACY@" + by);
       }
     } else if (seen.last_look_estimate && seen.rock_at_last_look && seen.rock_at_start) {
@@ -171,10 +185,11 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
   // rock (friction 0.08, 0.1 kg) that the pads press with 7.2 N each holds 1.15 N against its
   // 0.98 N weight and still slips out of MuJoCo's soft contacts on some lifts.
   const std::string& failure = run.episodes[index].failure;
-  const std::optional<std::array<double, 2>> pads =
-      facts != nullptr ? facts->witnessed.grasp_pad_forces : std::nullopt;
-  if (lifting && failure.rfind("postcondition IN-HAND", 0) == 0 && pads && (*pads)[0] > 0 &&
-      (*pads)[1] > 0) {
+  const std::array<double, 2>* pads = facts != nullptr && facts->witnessed.grasp_pad_forces
+                                          ? &*facts->witnessed.grasp_pad_forces
+                                          : nullptr;
+  if (lifting && failure.rfind("postcondition IN-HAND", 0) == 0 && pads != nullptr &&
+      (*pads)[0] > 0 && (*pads)[1] > 0) {
     causes.insert("SLIDE-OUT@" + at.action);
   }
   // Rule 6: the labeller (sim/truth/outcome_labeller.h) seeing the rock squeezed out of the
@@ -193,6 +208,39 @@ std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& 
     if (const core::TraceNode* from =
             run.result.trace.Find(facts->witnessed.obstacle_contact_from)) {
       causes.insert("COLLISION@" + from->call.action);
+    }
+  }
+  // Rule 10: a look (LOCATE, LOCATE-RELATIVE-TO-HAND) that did not find the rock while the
+  // robot's own body hid at least a tenth of it from one camera (the boom or the hand across the
+  // rock, the mast before a camera the head's error moved behind it) failed because the rock was
+  // OCCLUDED: a cause no reason of MEND's knowledge names.
+  if ((at.action == "LOCATE" || at.action == "LOCATE-RELATIVE-TO-HAND") && facts != nullptr &&
+      facts->witnessed.rock_hidden && failure.rfind("completion message NOT-FOUND", 0) == 0 &&
+      std::max((*facts->witnessed.rock_hidden)[0], (*facts->witnessed.rock_hidden)[1]) >=
+          kOccludedFraction) {
+    causes.insert("OCCLUDED@" + at.action);
+  }
+  return causes;
+}
+
+}  // namespace
+
+std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& run, size_t index) {
+  std::set<std::string> causes = DirectCauses(sample, run, index);
+  // Rule 9: a LOCATION inaccuracy that caused an earlier failure (rule 2) is a cause of this one
+  // while that failure's effect persists (sim/truth/failure_witness.h: since its node ended no
+  // MOVETO has completed with the rock out of the hand, or the rock it pushed has not been looked
+  // at): the finger a wrong location put against the rock's side still jams the OPEN after it.
+  // Persistence is from that node to this failure, so one step carries every such cause.
+  const sim::FailureFacts* facts = FactsAt(run, run.episodes[index].failed_node);
+  if (facts != nullptr) {
+    const std::vector<int>& persist = facts->witnessed.effects_persist_from;
+    for (size_t j = 0; j < index; ++j) {
+      const int node = run.episodes[j].failed_node;
+      if (std::find(persist.begin(), persist.end(), node) == persist.end()) continue;
+      for (const std::string& cause : DirectCauses(sample, run, j)) {
+        if (cause.rfind("INACCURACY@", 0) == 0) causes.insert(cause);
+      }
     }
   }
   return {causes.begin(), causes.end()};

@@ -24,6 +24,9 @@ inline constexpr double kGripForce = 9.0;      // N each pad presses with
 inline constexpr double kRockDensity = 2600;   // kg/m^3 of a rock without a given mass
 inline constexpr double kMaxPayload = 3.0;     // kg the arm lifts (a 3 kg cube: 17.5 of 20 cm)
 inline constexpr double kGraspMargin = 0.015;  // m of LOCATE error the open hand absorbs
+// A look that did not find the rock failed because it was occluded when the robot's own body
+// hid at least this fraction of it from one camera (rule 10; sim/truth/rock_visibility.h).
+inline constexpr double kOccludedFraction = 0.1;
 
 // "REASON@ACTION" of an explanation's leaf, e.g. "INACCURACY@LOCATE"; empty for none.
 std::string CauseKey(const recovery::Explanation& explanation);
@@ -35,6 +38,13 @@ std::string CauseKey(const recovery::Explanation& explanation);
 // footprint fits (`narrow_footprint`, m). Empty when the estimate is good enough.
 std::string LocateInaccuracy(const core::ObjectDescriptor& estimate, const sim::GeomShape& rock,
                              double narrow_footprint);
+
+// Why `estimate` makes GRASP's IN-HAND check (core/actions/grasp.cc) fail on a rock held
+// between the pads: its width more than ActionTuning::in_hand_width_tolerance wider than the
+// rock's narrower footprint (`narrow_footprint`, m), the width the squeezing pads turn it to
+// (seed 47 trial 2: fingers closed to 42.6 mm on a 41.3 mm side, a 60 mm width believed).
+// Empty when it is not.
+std::string WidthInaccuracy(const core::ObjectDescriptor& estimate, double narrow_footprint);
 
 // The true causes of the failure of episode `index` of `run` in the world `sample` drew.
 std::vector<std::string> TrueCauses(const WorldSample& sample, const PolicyRun& run, size_t index);

@@ -3,3 +3,4 @@ mend_add_test(tools_provenance_test SOURCES provenance_test.cc LIBS mend_campaig
 mend_add_test(tools_campaign_trial_test SOURCES campaign_trial_test.cc LIBS mend_campaign_runner)
 mend_add_test(tools_true_causes_trial_test SOURCES true_causes_trial_test.cc LIBS mend_campaign_runner)
 mend_add_test(tools_oracle_trial_test SOURCES oracle_trial_test.cc LIBS mend_campaign_runner)
+mend_add_test(tools_lift_trial_test SOURCES lift_trial_test.cc LIBS mend_campaign_runner)

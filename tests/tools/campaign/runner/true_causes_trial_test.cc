@@ -7,6 +7,7 @@
 
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "tests/tools/campaign/runner/shipped_campaign.h"
@@ -123,6 +124,65 @@ TEST(TrueCausesTrialTest, ARockLostOnTheWayUpFromBothPadsSlidOutOfTheGrip) {
     }
     EXPECT_TRUE(lost) << "trial " << trial << " (seed " << seed << ")";
   }
+}
+
+// Rule 9: a wrong LOCATION put the hand beside the rock, a finger against its side (a
+// MOVE-HAND-TO-GRASP stopped on it, or a GRASP closed beside it); MEND's recovery begins with
+// OPEN, and the rock still against the finger stops it short. No MOVETO has moved the hand
+// since: the location's INACCURACY is a cause of the OPEN failure too (it had none before; seed
+// 47 trial 299 and seed 2 trial 113 replayed: a finger blocked by the rock's side).
+TEST(TrueCausesTrialTest, ALocationErrorIsACauseWhileTheFingerItPutOnTheRockStaysThere) {
+  const std::vector<std::pair<int, int64_t>> trials = {{299, 47}, {113, 2}, {280, 61}, {270, 1}};
+  for (const auto& [trial, seed] : trials) {
+    const nlohmann::json failures = Failures(trial, seed);
+    ASSERT_GE(failures.size(), 2u) << "trial " << trial << " (seed " << seed << ")";
+    EXPECT_THAT(Causes(failures[0]), Contains("INACCURACY@LOCATE")) << "trial " << trial;
+    EXPECT_EQ(failures[1]["action"], "OPEN") << "trial " << trial;
+    EXPECT_THAT(Causes(failures[1]), Contains("INACCURACY@LOCATE")) << "trial " << trial;
+  }
+}
+
+// Rule 2 for GRASP: LOCATE saw a 41 mm wide rock as 60 mm wide (seed 47 trial 2, replayed); the
+// pads closed on it to 42.6 mm, and GRASP's IN-HAND check, 15 mm of tolerance, failed on the
+// rock it held: LOCATE's INACCURACY, which MEND's explanation also names.
+TEST(TrueCausesTrialTest, AWidthTooWideForGraspsCheckIsLocatesInaccuracy) {
+  const nlohmann::json failures = Failures(2, 47);
+  ASSERT_GE(failures.size(), 2u);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(failures[i]["action"], "GRASP(ROCK1)") << "failure " << i;
+    EXPECT_THAT(Causes(failures[i]), Contains("INACCURACY@LOCATE")) << "failure " << i;
+    EXPECT_EQ(failures[i]["diagnosis_correct"], true) << "failure " << i;
+  }
+}
+
+// Rule 10: after a GRASP closed on nothing, LOCATE-RELATIVE-TO-HAND looks with the hand above
+// the rock and the boom across it in the right camera (images dumped and looked at for seed 1
+// trial 116, seed 47 trial 31 and seed 61 trial 14): "the blobs in the left and right images do
+// not match". The robot hides 15-93% of the rock from one camera: OCCLUDED, which no rule named
+// before (these failures had no true cause).
+TEST(TrueCausesTrialTest, ALookThatTheBoomHidTheRockFromWasOccluded) {
+  const std::vector<std::pair<int, int64_t>> trials = {{116, 1}, {31, 47}, {14, 61}};
+  for (const auto& [trial, seed] : trials) {
+    int looks = 0;
+    for (const nlohmann::json& failure : Failures(trial, seed)) {
+      if (failure["action"] != "LOCATE-RELATIVE-TO-HAND(ROCK1)") continue;
+      ++looks;
+      EXPECT_EQ(failure["trigger"], "NOT-FOUND") << "trial " << trial;
+      EXPECT_THAT(Causes(failure), Contains("OCCLUDED@LOCATE-RELATIVE-TO-HAND"))
+          << "trial " << trial << " (seed " << seed << ")";
+    }
+    EXPECT_GE(looks, 2) << "trial " << trial << " (seed " << seed << ")";
+  }
+}
+
+// ... and LOCATE, whose right camera a head error of 13.6 cm (back and left) put above the mast,
+// which then hides the whole rock from it (seed 1 trial 268: "ROCK1 not seen in the right
+// image").
+TEST(TrueCausesTrialTest, ALocateTheMastHidTheRockFromWasOccluded) {
+  const nlohmann::json failures = Failures(268, 1);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures[0]["action"], "LOCATE(ROCK1)");
+  EXPECT_THAT(Causes(failures[0]), Contains("OCCLUDED@LOCATE"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Tests for tools/campaign/trial/true_causes.cc, LocateInaccuracy: when the estimate of a
-// rock that a failed action used misplaces its grasp (true-cause rule 2). The physics behind
+// Tests for tools/campaign/trial/true_causes.cc, LocateInaccuracy and WidthInaccuracy: when the
+// estimate of a rock that a failed action used misplaces its grasp or fails GRASP's IN-HAND
+// check (true-cause rule 2). The physics behind
 // the rules is tested on campaign trials in tests/tools/campaign/runner/true_causes_trial_test.cc.
 #include "tools/campaign/trial/true_causes.h"
 
@@ -78,6 +79,19 @@ TEST(LocateInaccuracyTest, AHeadingAlongTheLongSideDoesNotFitTheOpenHand) {
             "the rock 200 mm long across the believed grasp direction");
   // a rock that fits no way round is rule 3's (GRASPABLE), not LOCATE's
   EXPECT_EQ(LocateInaccuracy(estimate, rock, 0.14), "");
+}
+
+// GRASP's IN-HAND check lets the fingers stop 15 mm narrower than the believed width: an
+// estimate wider than that over the rock's narrower footprint fails it on a rock held.
+TEST(WidthInaccuracyTest, AWidthMoreThanTheInHandToleranceTooWideIsAnInaccuracy) {
+  core::ObjectDescriptor estimate = Exact(Rock());  // 50 mm, the narrower footprint
+  EXPECT_EQ(WidthInaccuracy(estimate, 0.05), "");
+  estimate.width = 0.065;  // 15 mm over: still passes the check
+  EXPECT_EQ(WidthInaccuracy(estimate, 0.05), "");
+  estimate.width = 0.066;
+  EXPECT_EQ(WidthInaccuracy(estimate, 0.05), "width 66 mm believed, 50 mm between the pads");
+  estimate.width = 0.02;  // too narrow: the fingers stop wider than believed, which passes
+  EXPECT_EQ(WidthInaccuracy(estimate, 0.05), "");
 }
 
 }  // namespace
