@@ -126,24 +126,18 @@ double Displacement(const Vec3& end, const MotionStart& start) {
   return start.height_only ? std::fabs(end[2] - start.position[2]) : Norm(end - start.position);
 }
 
-}  // namespace
-
-bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning) {
-  const PrimitiveReply* failed = FailedReply(input);
-  if (failed == nullptr) return false;
-  return Displacement(failed->arm.hand.position, StartOfFailedPrimitive(input)) >
-         tuning.unmoved_tolerance;
-}
-
-double GripSlip(const AnalysisInput& input, const ActionTuning& tuning) {
-  const PrimitiveReply* failed = FailedReply(input);
+// How far the hand can rise from `start` holding an object that stays on its support: the
+// pads slide up its sides until the fingertips pass its believed top (m; 0 when they start
+// above it or the call names no object).
+double GripSlip(const AnalysisInput& input, const MotionStart& start, const ActionTuning& tuning) {
   const ObjectDescriptor* object =
       input.call.args.empty() ? nullptr : input.world.FindObject(input.call.args[0]);
-  if (failed == nullptr || object == nullptr) return 0;
-  const double fingertips =
-      StartOfFailedPrimitive(input).position[2] - tuning.fingertip_beyond_grasp;
+  if (object == nullptr) return 0;
+  const double fingertips = start.position[2] - tuning.fingertip_beyond_grasp;
   return std::max(0.0, object->support_level + object->height - fingertips);
 }
+
+}  // namespace
 
 std::string Millimetres(double metres) {
   char buffer[32];
@@ -165,10 +159,11 @@ std::string HeldMotion::Describe() const {
 
 HeldMotion ReadHeldMotion(const PrimitiveReply& reply, const AnalysisInput& input,
                           const ActionTuning& tuning) {
+  const MotionStart start = StartOfFailedPrimitive(input);
   HeldMotion held;
   held.touch = TouchFelt(reply.arm, tuning);
-  held.slip_allowance = std::max(tuning.unmoved_tolerance, GripSlip(input, tuning));
-  held.displacement = Displacement(reply.arm.hand.position, StartOfFailedPrimitive(input));
+  held.slip_allowance = std::max(tuning.unmoved_tolerance, GripSlip(input, start, tuning));
+  held.displacement = Displacement(reply.arm.hand.position, start);
   held.moved = held.displacement > held.slip_allowance;
   return held;
 }

@@ -78,27 +78,20 @@ bool NearDestination(const ArmFeedback& feedback, const HandFrame& destination,
 // A touch sensor reading above tuning.touch_threshold.
 bool TouchFelt(const ArmFeedback& feedback, const ActionTuning& tuning);
 
-// Whether the hand moved during the failed primitive by more than tuning.unmoved_tolerance:
-// compared with the hand at the end of the action's previous ARM primitive or, for its first,
-// in height with GRASP-HEIGHT (the carrying actions start where GRASP left the hand).
-bool HandMoved(const AnalysisInput& input, const ActionTuning& tuning);
-
-// How far the hand can rise holding an object that stays on its support: the pads slide up
-// its sides until the fingertips pass its believed top. From the start of the failed
-// primitive (m; 0 when the fingertips start above the top or the call names no object).
-double GripSlip(const AnalysisInput& input, const ActionTuning& tuning);
-
 // What a saturated motion of a held object (TRANSPORT, LIFT: 4.6.5) shows: whether the
 // object is still felt and whether the hand moved. 4.6.5's "the hand has not moved" asks
 // whether the hand carried the object anywhere. CHOICE: a hand that moved no farther than the
-// grip can slip along an object that stayed put (GripSlip, at least tuning.unmoved_tolerance)
-// has not shown that it did. In physics a rock too heavy to lift lets the hand rise 3-42 mm
-// before the shoulder saturates, the pads sliding up the rock (27 LIFT failures of `mend` on
-// standard seeds 1, 2, 31, 47, 53 and 61 at ce8d323); a fixed 1 cm called 9 of them COLLISION.
+// grip can slip along an object that stayed put (until the fingertips pass its believed top;
+// at least tuning.unmoved_tolerance) has not shown that it did. In physics a rock too heavy to
+// lift lets the hand rise 3-42 mm before the shoulder saturates, the pads sliding up the rock
+// (27 LIFT failures of `mend` on standard seeds 1, 2, 31, 47, 53 and 61 at ce8d323); a fixed
+// 1 cm called 9 of them COLLISION.
 struct HeldMotion {
   bool touch = false;
   bool moved = false;
-  double displacement = 0;    // of the hand during the failed primitive (m)
+  // of the hand during the failed primitive: from the end of the action's previous ARM
+  // primitive or, for its first, in height from GRASP-HEIGHT (m)
+  double displacement = 0;
   double slip_allowance = 0;  // what `moved` is judged against (m)
   // "SATURATION; touch sensors active; the hand has not moved (12.0 mm <= 41.0 mm the grip
   // can slip)".

@@ -121,7 +121,7 @@ std::string CauseKey(const recovery::Explanation& explanation) {
 
 namespace {
 
-// Rules 1-8 for failure `index`, from what happened at and before its node.
+// Every rule but 9 for failure `index`, from what happened at and before its node.
 std::set<std::string> DirectCauses(const WorldSample& sample, const PolicyRun& run, size_t index) {
   std::set<std::string> causes;
   const FailureAt at = Failure(run, index);

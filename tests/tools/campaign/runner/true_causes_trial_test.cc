@@ -142,17 +142,23 @@ TEST(TrueCausesTrialTest, ALocationErrorIsACauseWhileTheFingerItPutOnTheRockStay
   }
 }
 
-// Rule 2 for GRASP: LOCATE saw a 41 mm wide rock as 60 mm wide (seed 47 trial 2, replayed); the
-// pads closed on it to 42.6 mm, and GRASP's IN-HAND check, 15 mm of tolerance, failed on the
-// rock it held: LOCATE's INACCURACY, which MEND's explanation also names.
-TEST(TrueCausesTrialTest, AWidthTooWideForGraspsCheckIsLocatesInaccuracy) {
-  const nlohmann::json failures = Failures(2, 47);
-  ASSERT_GE(failures.size(), 2u);
+// Rule 2 for GRASP: the look's width more than GRASP's 15 mm of tolerance too wide, so its
+// IN-HAND check fails on the rock it holds (both replayed). Seed 47 trial 2: LOCATE saw a 41 mm
+// wide rock as 60 mm, the pads closed on it to 42.6 mm, twice: LOCATE's INACCURACY, which MEND's
+// explanation also names. Seed 53 trial 10's second GRASP: LOCATE-RELATIVE-TO-HAND saw a 45.6 mm
+// side as 63.4 mm, the pads closed to 44.9 mm: that look's INACCURACY (MEND named SLIDE-OUT).
+TEST(TrueCausesTrialTest, AWidthTooWideForGraspsCheckIsTheLooksInaccuracy) {
+  const nlohmann::json seed47 = Failures(2, 47);
+  ASSERT_GE(seed47.size(), 2u);
   for (int i : {0, 1}) {
-    EXPECT_EQ(failures[i]["action"], "GRASP(ROCK1)") << "failure " << i;
-    EXPECT_THAT(Causes(failures[i]), Contains("INACCURACY@LOCATE")) << "failure " << i;
-    EXPECT_EQ(failures[i]["diagnosis_correct"], true) << "failure " << i;
+    EXPECT_EQ(seed47[i]["action"], "GRASP(ROCK1)") << "failure " << i;
+    EXPECT_THAT(Causes(seed47[i]), Contains("INACCURACY@LOCATE")) << "failure " << i;
+    EXPECT_EQ(seed47[i]["diagnosis_correct"], true) << "failure " << i;
   }
+  const nlohmann::json seed53 = Failures(10, 53);
+  ASSERT_GE(seed53.size(), 2u);
+  EXPECT_EQ(seed53[1]["action"], "GRASP(ROCK1)");
+  EXPECT_THAT(Causes(seed53[1]), Contains("INACCURACY@LOCATE-RELATIVE-TO-HAND"));
 }
 
 // Rule 10: after a GRASP closed on nothing, LOCATE-RELATIVE-TO-HAND looks with the hand above
