@@ -8,6 +8,7 @@ add_library(mend_sim
   physics/joint_trajectory.cc
   physics/model_loader.cc
   physics/mujoco_errors.cc
+  physics/robot_geometry.cc
   physics/robot_index.cc
   physics/scene_stations.cc
   physics/servo.cc

@@ -34,13 +34,17 @@ struct ActionTuning {
   // MOVE-HAND-TO-GRASP's via point: the hand this far above the object's top before it
   // descends (m) (3.4.1 1c).
   double approach_height = 0.08;
-  // APPROACH (before LOCATE-RELATIVE-TO-HAND) puts the hand this far above the object's top
-  // and this far beyond it as seen from the stereo head, so the hand does not hide the
-  // object from the cameras (m). The head's place is robot knowledge: the trial sets it from
-  // the model's nominal calibration.
+  // APPROACH (before LOCATE-RELATIVE-TO-HAND) puts the hand this far above the object's top,
+  // this far beyond it as seen from the stereo head, and this far aside of that line toward
+  // the arm's waist axis, so that neither the hand nor the boom that carries it hides the
+  // object from the cameras (m). Straight beyond the rock, the boom lay across it in the
+  // right image (tools/campaign/README.md). The places of the head and of the waist axis are
+  // robot knowledge: the trial sets them from the model's nominal calibration.
   double look_height = 0.15;
   double look_beyond = 0.08;
+  double look_aside = 0.10;
   Vec3 eye_position{0.05, 0.35, 1.2};
+  Vec3 waist_position{0, 0, 0.35};
   // HAND-AT-APPROACH-POINT and the IN-CONTACT station check: within this (m).
   double at_point_tolerance = 0.02;
   // TRANSPORT carries the object this far above the station top and its own height (m).
@@ -99,7 +103,7 @@ struct ActionTuning {
   // much before moving over, and a bump counts when the fingertips stop more than
   // bump_above_ground above the support level (m). PISV-BUMP-TEST probes with the closed hand
   // up to pisv_bump_distance each way, coming down every bump_step. VISION looks from the
-  // approach point above the failure (look_height, look_beyond).
+  // approach point above the failure (look_height, look_beyond, look_aside).
   double bump_lift = 0.03;
   double touch_test_lift = 0.01;  // TOUCH-TEST lifts the hand this much before closing (m)
   double bump_above_ground = 0.02;

@@ -47,7 +47,13 @@ HandFrame ApproachFrame(const ObjectDescriptor& object, const ActionTuning& tuni
   Vec3 away = object.location - tuning.eye_position;
   away[2] = 0;
   const double distance = Norm(away);
-  if (distance > 1e-6) frame.position = frame.position + (tuning.look_beyond / distance) * away;
+  if (distance > 1e-6) {
+    const Vec3 beyond = (1.0 / distance) * away;
+    Vec3 aside{-beyond[1], beyond[0], 0};  // toward the waist axis; either way on the line
+    const Vec3 to_waist = tuning.waist_position - object.location;
+    if (aside[0] * to_waist[0] + aside[1] * to_waist[1] < 0) aside = -1.0 * aside;
+    frame.position = frame.position + tuning.look_beyond * beyond + tuning.look_aside * aside;
+  }
   frame.position[2] = object.support_level + object.height + tuning.look_height;
   return frame;
 }

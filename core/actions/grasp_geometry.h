@@ -32,7 +32,8 @@ HandFrame GraspFrame(const ObjectDescriptor& object, const ActionTuning& tuning)
 HandFrame AboveFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
 
 // APPROACH's frame, the approach point of LOCATE-RELATIVE-TO-HAND (3.4.2): above the object
-// by `look_height` and `look_beyond` further from the stereo head, fingers pointing down.
+// by `look_height`, `look_beyond` further from the stereo head and `look_aside` across that
+// line toward the waist axis, fingers pointing down.
 HandFrame ApproachFrame(const ObjectDescriptor& object, const ActionTuning& tuning);
 
 // TRANSPORT's final frame: above the station's centre at the height that puts the held

@@ -125,7 +125,7 @@ TestReading TouchTest(InformationGatherer& gatherer, const WorldModel& world,
               closed.arm.left_touch, closed.arm.right_touch, closed.arm.finger_separation * 1000));
 }
 
-// VISION: LOCATE-RELATIVE-TO-HAND from above and beyond where the failure left the hand.
+// VISION: LOCATE-RELATIVE-TO-HAND from the approach point of where the failure left the hand.
 TestReading VisionTest(const MoaInput& input, const ObjectDescriptor& object,
                        InformationGatherer& gatherer, WorldModel* world,
                        const ActionTuning& tuning) {

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include "sim/errors/station_survey.h"
+#include "sim/physics/robot_geometry.h"
 #include "sim/physics/scene_stations.h"
 #include "sim/truth/ground_truth.h"
 
@@ -52,11 +53,7 @@ TrialResult RunTrial(const TrialConfig& config, const core::Knowledge& knowledge
   eye_config.noise_seed = StreamSeed(config.seed, RandomStream::kImageNoise);
   MujocoEye eye(&world, &arm, &camera_error, eye_config);
 
-  // the robot knows where its head is: the midpoint of the stereo pair, nominal calibration
-  core::ActionTuning tuning = config.tuning;
-  const double* left = world.data()->cam_xpos + 3 * world.index().eye_left;
-  const double* right = world.data()->cam_xpos + 3 * world.index().eye_right;
-  for (int i = 0; i < 3; ++i) tuning.eye_position[i] = 0.5 * (left[i] + right[i]);
+  const core::ActionTuning tuning = WithRobotGeometry(world, config.tuning);
   const core::ActionLibrary actions = core::ActionLibrary::Jpl(tuning);
   core::Executive executive(knowledge, actions, arm, eye, recovery, config.executive);
   ActionServoInjector injector(&arm_errors, config.action_servo_injections);

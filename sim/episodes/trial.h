@@ -40,7 +40,7 @@ struct TrialConfig {
   ArmConfig arm;
   EyeConfig eye;
   core::ExecutiveOptions executive;
-  core::ActionTuning tuning;  // its eye_position is set from the model's head cameras
+  core::ActionTuning tuning;  // eye_position, waist_position are set from the model
 
   // Injected errors (scenarios): they dominate whatever the seed draws.
   std::map<int, std::array<double, kArm>> servo_injections;  // MOVETO number -> offset

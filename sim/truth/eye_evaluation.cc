@@ -8,11 +8,13 @@
 #include <random>
 #include <utility>
 
+#include "core/actions/grasp_geometry.h"
 #include "render/camera_model.h"
 #include "sim/errors/camera_calibration_error.h"
 #include "sim/errors/random_stream.h"
 #include "sim/errors/rock_placement.h"
 #include "sim/errors/rock_variation.h"
+#include "sim/physics/robot_geometry.h"
 #include "sim/truth/ground_truth.h"
 #include "sim/units/mujoco_arm.h"
 #include "sim/units/mujoco_eye.h"
@@ -36,21 +38,20 @@ double TrueExtent(const World& world, int geom, const core::Vec3& direction) {
   return extent;
 }
 
-// APPROACH then LOCATE-RELATIVE-TO-HAND: the hand `height` above the located top and
-// `beyond` further from the head (so that, seen from the head, it does not hide the object).
+// APPROACH then LOCATE-RELATIVE-TO-HAND: the hand at APPROACH's point (core::ApproachFrame)
+// over what LOCATE saw, `height` above its top (so that, seen from the head, neither the hand
+// nor the boom hides the object).
 bool ApproachAndLocate(const World& world, MujocoArm* arm, MujocoEye* eye,
                        const std::string& object, const core::LocateResult& located, double height,
                        core::Vec3* estimate, std::string* detail) {
-  constexpr double kBeyond = 0.08;
-  const double* left = world.data()->cam_xpos + 3 * world.index().eye_left;
-  const double* right = world.data()->cam_xpos + 3 * world.index().eye_right;
-  core::Vec3 away{located.location[0] - 0.5 * (left[0] + right[0]),
-                  located.location[1] - 0.5 * (left[1] + right[1]), 0};
-  away = (kBeyond / core::Norm(away)) * away;
-  core::HandFrame above;
-  above.position = located.location + away + core::Vec3{0, 0, located.height / 2 + height};
-  above.approach = {0, 0, -1};
-  above.sliding = located.grasp_direction;
+  core::ActionTuning tuning = WithRobotGeometry(world, core::ActionTuning{});
+  tuning.look_height = height;
+  core::ObjectDescriptor seen;
+  seen.location = located.location;
+  seen.grasp_direction = located.grasp_direction;
+  seen.height = located.height;
+  seen.support_level = located.support_level;
+  const core::HandFrame above = core::ApproachFrame(seen, tuning);
   const core::ArmFeedback moved = arm->MoveTo(above);
   if (moved.completion != core::Completion::kCompleted) {
     *detail =

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/actions/action_library.h"
 #include "core/actions/belief_checks.h"
 #include "core/actions/grasp_geometry.h"
@@ -66,6 +68,27 @@ TEST_F(ActionRoutinesTest, MoveHandToGraspDerivesTheGraspFrameFromTheDescriptor)
                 .Interpret({"MOVE-HAND-TO-GRASP", {"ROCK1"}, ""}, world_)
                 .primitives.size(),
             1u);
+}
+
+// APPROACH's point: above the rock by look_height, look_beyond further from the head and
+// look_aside across that line toward the waist axis (so the boom does not cross the rock).
+TEST_F(ActionRoutinesTest, ApproachLooksFromBeyondTheRockAndAsideTowardTheWaist) {
+  ActionTuning tuning = tuning_;
+  tuning.eye_position = {0.0, 0.5, 1.2};  // the head left of the rock at (0.5, 0)
+  tuning.waist_position = {0.0, 0.0, 0.35};
+  const ObjectDescriptor& rock = *world_.FindObject("ROCK1");
+  const HandFrame look = ApproachFrame(rock, tuning);
+  // away from the head: (0.5, -0.5)/|..|; aside: perpendicular, the side of the waist (x < 0.5)
+  const double r = 1 / std::sqrt(2.0);
+  EXPECT_NEAR(look.position[0], 0.5 + tuning.look_beyond * r - tuning.look_aside * r, 1e-12);
+  EXPECT_NEAR(look.position[1], -tuning.look_beyond * r - tuning.look_aside * r, 1e-12);
+  EXPECT_DOUBLE_EQ(look.position[2], 0.0 + 0.01 + tuning.look_height);  // support + height
+  EXPECT_EQ(look.approach, (Vec3{0, 0, -1}));
+  // with the waist on the other side, the other way across
+  tuning.waist_position = {1.0, 0.0, 0.35};
+  const HandFrame other = ApproachFrame(rock, tuning);
+  EXPECT_NEAR(other.position[0], 0.5 + tuning.look_beyond * r + tuning.look_aside * r, 1e-12);
+  EXPECT_NEAR(other.position[1], -tuning.look_beyond * r + tuning.look_aside * r, 1e-12);
 }
 
 TEST_F(ActionRoutinesTest, ThePerpendicularTwinsTurnTheHandAQuarterTurnOppositeWays) {

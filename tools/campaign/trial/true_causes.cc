@@ -94,6 +94,15 @@ std::string LocateInaccuracy(const core::ObjectDescriptor& estimate, const sim::
                   (top - tips) * 1000);
     return text;
   }
+  const double palm = core::GraspFrame(estimate, tuning).position[2] + kPalmAboveGrasp;
+  const double palm_if_right = std::max(rock.centre[2], bottom + tuning.fingertip_beyond_grasp +
+                                                            tuning.fingertip_above_support) +
+                               kPalmAboveGrasp;
+  if (palm < top - kMoveToTolerance && palm_if_right >= top - kMoveToTolerance) {
+    std::snprintf(text, sizeof text, "the palm sent %.0f mm into the rock's top",
+                  (top - palm) * 1000);
+    return text;
+  }
   const core::Vec3 across = core::HorizontalUnit(estimate.grasp_direction, {0, 1, 0});
   const double extent = 2 * rock.HalfExtent(across);
   if (extent > kOpenHand && narrow_footprint <= kOpenHand) {

@@ -24,6 +24,11 @@ inline constexpr double kGripForce = 9.0;      // N each pad presses with
 inline constexpr double kRockDensity = 2600;   // kg/m^3 of a rock without a given mass
 inline constexpr double kMaxPayload = 3.0;     // kg the arm lifts (a 3 kg cube: 17.5 of 20 cm)
 inline constexpr double kGraspMargin = 0.015;  // m of LOCATE error the open hand absorbs
+// m from the grasp point up to the palm's face (mjcf/jpl_robot.xml: grasp_site 0.12 along the
+// approach, the palm's face 0.065), and the MOVETO tolerance beyond which a hand the palm stopped
+// short reports TOLERANCE-EXCEEDED (sim::ArmConfig::position_tolerance).
+inline constexpr double kPalmAboveGrasp = 0.055;
+inline constexpr double kMoveToTolerance = 0.01;
 // A look that did not find the rock failed because it was occluded when the robot's own body
 // hid at least this fraction of it from one camera (rule 10; sim/truth/rock_visibility.h).
 inline constexpr double kOccludedFraction = 0.1;
@@ -33,8 +38,10 @@ std::string CauseKey(const recovery::Explanation& explanation);
 
 // Why `estimate` (MEND's descriptor of a rock) misplaces the grasp of the rock as `rock` was
 // when the estimate was made: its centre more than kGraspMargin off horizontally, the
-// fingertips of its grasp frame below the rock's bottom or within kReachPast of its top, or
-// the rock longer than the open hand across the believed grasp direction while its narrower
+// fingertips of its grasp frame below the rock's bottom or within kReachPast of its top, the
+// palm's face sent more than kMoveToTolerance into the rock's top (of a rock the palm clears
+// when the estimate is right; seed 1 trial 7: an 11 cm rock's centre seen 12 mm low), or the
+// rock longer than the open hand across the believed grasp direction while its narrower
 // footprint fits (`narrow_footprint`, m). Empty when the estimate is good enough.
 std::string LocateInaccuracy(const core::ObjectDescriptor& estimate, const sim::GeomShape& rock,
                              double narrow_footprint);

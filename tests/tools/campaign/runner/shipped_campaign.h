@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,7 +14,10 @@
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model_parser.h"
 #include "tools/campaign/config/campaign_config.h"
+#include "tools/campaign/records/trial_record.h"
 #include "tools/campaign/runner/campaign_trial.h"
+#include "tools/campaign/trial/policy_run.h"
+#include "tools/campaign/trial/world_sampler.h"
 
 namespace mend::campaign::testing {
 
@@ -50,6 +54,27 @@ inline nlohmann::json TrialRecordOf(const std::string& config_file, int trial,
   CampaignConfig config = shipped.config;
   if (seed >= 0) config.seed = static_cast<uint64_t>(seed);
   return RunCampaignTrial(config, trial, policy, kData, shipped.knowledge, &shipped.models).record;
+}
+
+// The same trial with `adjust` applied to its TrialConfig first (e.g. another ActionTuning),
+// run as RunCampaignTrial runs it but without its time limits.
+inline nlohmann::json AdjustedTrialRecordOf(const std::string& config_file, int trial,
+                                            const std::string& policy, int64_t seed,
+                                            const std::function<void(sim::TrialConfig*)>& adjust) {
+  const Shipped& shipped = LoadShipped(config_file);
+  CampaignConfig config = shipped.config;
+  if (seed >= 0) config.seed = static_cast<uint64_t>(seed);
+  const WorldSample sample = SampleWorld(config, trial);
+  sim::TrialConfig trial_config = TrialConfigFor(config, sample, kData);
+  adjust(&trial_config);
+  recovery::PolicyOptions options;
+  options.fra.max_patches = config.budget;
+  options.retry_limit = config.retry_limit;
+  options.outcome_models = &shipped.models;
+  VisionCounter vision;
+  const PolicyRun run =
+      RunWithPolicy(trial_config, shipped.knowledge, policy, options, sample, {&vision});
+  return TrialRecord(sample, run, vision.calls());
 }
 
 }  // namespace mend::campaign::testing

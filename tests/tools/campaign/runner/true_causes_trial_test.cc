@@ -27,6 +27,14 @@ std::vector<std::string> Causes(const nlohmann::json& failure) {
   return failure["true_causes"].get<std::vector<std::string>>();
 }
 
+// The trial with the approach point straight beyond the rock as the head sees it
+// (ActionTuning::look_aside = 0), where APPROACH put it before issue 20's last round.
+nlohmann::json FailuresStraightBeyond(int trial, int64_t seed) {
+  return testing::AdjustedTrialRecordOf(
+      "standard.toml", trial, "mend", seed,
+      [](sim::TrialConfig* config) { config->tuning.look_aside = 0; })["failures"];
+}
+
 // Rule 7: a MOVE-HAND-TO-GRASP ran the arm into the boulder; the first APPROACH of its recovery
 // saturates (or finds the hand not empty) against it without leaving it. The contact began in
 // MOVE-HAND-TO-GRASP and lasted: it is that action's COLLISION, not APPROACH's. (A later
@@ -75,35 +83,43 @@ TEST(TrueCausesTrialTest, AServoErrorIsACauseWhileTheHandItDisplacedStaysWhereIt
   }
 }
 
-// Rule 2, per failure: a head 7.3-9.4 cm off along -y put APPROACH over the wrong place and
-// LOCATE-RELATIVE-TO-HAND does not find the rock. The estimate it approached from is LOCATE's,
-// off by as much: LOCATE's INACCURACY (rule 2 was once set only for the grasping actions).
+// Rule 2, per failure: a head 7.3-9.4 cm off along -y put an APPROACH straight beyond the rock
+// over the wrong place and LOCATE-RELATIVE-TO-HAND does not find the rock. The estimate it
+// approached from is LOCATE's, off by as much: LOCATE's INACCURACY (rule 2 was once set only for
+// the grasping actions). From the approach point aside, as shipped, the looks find the rock.
 TEST(TrueCausesTrialTest, ANotFoundAfterAnApproachFromABiasedLocationIsLocatesInaccuracy) {
   for (const int trial : {92, 121, 153}) {
     bool not_found = false;
-    for (const nlohmann::json& failure : Failures(trial)) {
+    for (const nlohmann::json& failure : FailuresStraightBeyond(trial, 1)) {
       if (failure["action"] != "LOCATE-RELATIVE-TO-HAND(ROCK1)") continue;
       not_found = true;
       EXPECT_EQ(failure["trigger"], "NOT-FOUND") << "trial " << trial;
       EXPECT_THAT(Causes(failure), Contains("INACCURACY@LOCATE")) << "trial " << trial;
     }
     EXPECT_TRUE(not_found) << "trial " << trial;
+    for (const nlohmann::json& failure : Failures(trial)) {
+      EXPECT_NE(failure["action"], "LOCATE-RELATIVE-TO-HAND(ROCK1)") << "trial " << trial;
+    }
   }
 }
 
 // Rule 2, per failure: once LOCATE-RELATIVE-TO-HAND has given the location (which cancels the
-// calibration error), a failure is not LOCATE's inaccuracy whatever the head's offset. Trial
-// 233 (head 8.9 cm off along -y, replayed): its first GRASP used LOCATE's estimate, the later
-// ones LRTH's, which the hand's blob merged with the rock's put 43 cm tall: LRTH's own
-// inaccuracy, not LOCATE's.
+// calibration error), a failure is not LOCATE's inaccuracy whatever the head's offset. Seed 47
+// trial 79 (head 8.7 cm off along -y) and seed 61 trial 51 (9.4 cm along x, 8.6 cm along -y),
+// found in the records once the approach point moved aside: the first GRASP used LOCATE's
+// estimate, the later failures LRTH's, which was off in its turn: LRTH's own inaccuracy, not
+// LOCATE's. (Seed 1 trial 233, where the rule was written, now recovers at the first regrasp.)
 TEST(TrueCausesTrialTest, AfterLocateRelativeToHandTheCalibrationErrorIsNoLongerACause) {
-  const nlohmann::json failures = Failures(233);
-  ASSERT_GE(failures.size(), 2u);
-  EXPECT_THAT(Causes(failures[0]), Contains("INACCURACY@LOCATE"));
-  for (size_t i = 1; i < failures.size(); ++i) {
-    EXPECT_THAT(Causes(failures[i]), Not(Contains("INACCURACY@LOCATE"))) << "failure " << i;
-    EXPECT_THAT(Causes(failures[i]), Contains("INACCURACY@LOCATE-RELATIVE-TO-HAND"))
-        << "failure " << i;
+  for (const auto& [trial, seed] : std::vector<std::pair<int, int64_t>>{{79, 47}, {51, 61}}) {
+    const nlohmann::json failures = Failures(trial, seed);
+    ASSERT_GE(failures.size(), 2u) << "trial " << trial;
+    EXPECT_THAT(Causes(failures[0]), Contains("INACCURACY@LOCATE")) << "trial " << trial;
+    for (size_t i = 1; i < failures.size(); ++i) {
+      EXPECT_THAT(Causes(failures[i]), Not(Contains("INACCURACY@LOCATE")))
+          << "trial " << trial << " failure " << i;
+      EXPECT_THAT(Causes(failures[i]), Contains("INACCURACY@LOCATE-RELATIVE-TO-HAND"))
+          << "trial " << trial << " failure " << i;
+    }
   }
 }
 
@@ -142,11 +158,27 @@ TEST(TrueCausesTrialTest, ALocationErrorIsACauseWhileTheFingerItPutOnTheRockStay
   }
 }
 
+// Rule 2, the palm: seed 1 trial 7 (replayed), an 11 cm rock that slipped out of a LIFT; from
+// APPROACH's point LOCATE-RELATIVE-TO-HAND put its centre 12 mm low, and the palm's face, 55 mm
+// above the grasp point, came down on the rock's top: the hand stopped 11-12 mm above its goal,
+// TOLERANCE-EXCEEDED, twice. That look's INACCURACY (these failures had no true cause before).
+TEST(TrueCausesTrialTest, APalmSentOntoATallRocksTopIsTheLooksInaccuracy) {
+  const nlohmann::json failures = Failures(7);
+  ASSERT_EQ(failures.size(), 4u);
+  for (size_t i : {2, 3}) {
+    EXPECT_EQ(failures[i]["action"], "MOVE-HAND-TO-GRASP(ROCK1)") << "failure " << i;
+    EXPECT_EQ(failures[i]["trigger"], "TOLERANCE-EXCEEDED") << "failure " << i;
+    EXPECT_THAT(Causes(failures[i]), Contains("INACCURACY@LOCATE-RELATIVE-TO-HAND"))
+        << "failure " << i;
+  }
+}
+
 // Rule 2 for GRASP: the look's width more than GRASP's 15 mm of tolerance too wide, so its
 // IN-HAND check fails on the rock it holds (both replayed). Seed 47 trial 2: LOCATE saw a 41 mm
 // wide rock as 60 mm, the pads closed on it to 42.6 mm, twice: LOCATE's INACCURACY, which MEND's
-// explanation also names. Seed 53 trial 10's second GRASP: LOCATE-RELATIVE-TO-HAND saw a 45.6 mm
-// side as 63.4 mm, the pads closed to 44.9 mm: that look's INACCURACY (MEND named SLIDE-OUT).
+// explanation also names. Seed 53 trial 10's second GRASP, after an approach straight beyond the
+// rock: LOCATE-RELATIVE-TO-HAND saw a 45.6 mm side as 63.4 mm, the pads closed to 44.9 mm: that
+// look's INACCURACY (MEND named SLIDE-OUT). From the point aside, its first regrasp holds.
 TEST(TrueCausesTrialTest, AWidthTooWideForGraspsCheckIsTheLooksInaccuracy) {
   const nlohmann::json seed47 = Failures(2, 47);
   ASSERT_GE(seed47.size(), 2u);
@@ -155,22 +187,23 @@ TEST(TrueCausesTrialTest, AWidthTooWideForGraspsCheckIsTheLooksInaccuracy) {
     EXPECT_THAT(Causes(seed47[i]), Contains("INACCURACY@LOCATE")) << "failure " << i;
     EXPECT_EQ(seed47[i]["diagnosis_correct"], true) << "failure " << i;
   }
-  const nlohmann::json seed53 = Failures(10, 53);
+  const nlohmann::json seed53 = FailuresStraightBeyond(10, 53);
   ASSERT_GE(seed53.size(), 2u);
   EXPECT_EQ(seed53[1]["action"], "GRASP(ROCK1)");
   EXPECT_THAT(Causes(seed53[1]), Contains("INACCURACY@LOCATE-RELATIVE-TO-HAND"));
 }
 
 // Rule 10: after a GRASP closed on nothing, LOCATE-RELATIVE-TO-HAND looks with the hand above
-// the rock and the boom across it in the right camera (images dumped and looked at for seed 1
-// trial 116, seed 47 trial 31 and seed 61 trial 14): "the blobs in the left and right images do
-// not match". The robot hides 15-93% of the rock from one camera: OCCLUDED, which no rule named
-// before (these failures had no true cause).
+// and straight beyond the rock, and the boom lies across it in the right camera (images dumped
+// and looked at for seed 1 trial 116, seed 47 trial 31 and seed 61 trial 14): "the blobs in the
+// left and right images do not match". The robot hides 15-93% of the rock from one camera:
+// OCCLUDED, which no rule named before (these failures had no true cause). With the approach
+// point aside, as shipped, the same trials' looks find the rock.
 TEST(TrueCausesTrialTest, ALookThatTheBoomHidTheRockFromWasOccluded) {
   const std::vector<std::pair<int, int64_t>> trials = {{116, 1}, {31, 47}, {14, 61}};
   for (const auto& [trial, seed] : trials) {
     int looks = 0;
-    for (const nlohmann::json& failure : Failures(trial, seed)) {
+    for (const nlohmann::json& failure : FailuresStraightBeyond(trial, seed)) {
       if (failure["action"] != "LOCATE-RELATIVE-TO-HAND(ROCK1)") continue;
       ++looks;
       EXPECT_EQ(failure["trigger"], "NOT-FOUND") << "trial " << trial;
@@ -178,6 +211,10 @@ TEST(TrueCausesTrialTest, ALookThatTheBoomHidTheRockFromWasOccluded) {
           << "trial " << trial << " (seed " << seed << ")";
     }
     EXPECT_GE(looks, 2) << "trial " << trial << " (seed " << seed << ")";
+    for (const nlohmann::json& failure : Failures(trial, seed)) {
+      EXPECT_NE(failure["action"], "LOCATE-RELATIVE-TO-HAND(ROCK1)")
+          << "trial " << trial << " (seed " << seed << ")";
+    }
   }
 }
 

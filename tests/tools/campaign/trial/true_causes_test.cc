@@ -70,6 +70,21 @@ TEST(LocateInaccuracyTest, AnEstimateTooHighSendsTheFingertipsOverTheRock) {
   EXPECT_THAT(LocateInaccuracy(estimate, rock, 0.05), HasSubstr("from the rock's top"));
 }
 
+TEST(LocateInaccuracyTest, ACentreTooLowSendsThePalmOntoATallRocksTop) {
+  const sim::GeomShape rock = Rock(0.03, 0.025, 0.055);  // 11 cm tall: the palm clears by 0
+  core::ObjectDescriptor estimate = Exact(rock);
+  EXPECT_EQ(LocateInaccuracy(estimate, rock, 0.05), "");
+  estimate.location[2] -= 0.008;  // the hand stops 8 mm short: within MOVETO's tolerance
+  EXPECT_EQ(LocateInaccuracy(estimate, rock, 0.05), "");
+  estimate.location[2] -= 0.004;  // 12 mm (seed 1 trial 7)
+  EXPECT_EQ(LocateInaccuracy(estimate, rock, 0.05), "the palm sent 12 mm into the rock's top");
+  // a rock the palm reaches whatever the estimate: not the estimate's inaccuracy
+  const sim::GeomShape taller = Rock(0.03, 0.025, 0.075);
+  estimate = Exact(taller);
+  estimate.location[2] -= 0.012;
+  EXPECT_EQ(LocateInaccuracy(estimate, taller, 0.05), "");
+}
+
 TEST(LocateInaccuracyTest, AHeadingAlongTheLongSideDoesNotFitTheOpenHand) {
   const sim::GeomShape rock = Rock(0.1, 0.025, 0.03);  // 20 x 5 cm
   core::ObjectDescriptor estimate = Exact(rock);
