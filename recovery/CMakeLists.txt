@@ -3,6 +3,7 @@
 add_library(mend_outcome_models
   outcome_model.cc
   outcome_model_parser.cc
+  outcome_model_writer.cc
   outcome_model_loader.cc
   test_matrix.cc
 )

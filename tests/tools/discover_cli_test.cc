@@ -116,5 +116,42 @@ TEST(DiscoverCliTest, MissingOptionsAreBadInput) {
   EXPECT_THAT(result.output, HasSubstr("--out is required"));
 }
 
+// --outcome-model: a model file replaces the shipped model of the action; a file with an
+// error, or without a model of the action, is bad input that names the file and the line.
+TEST(DiscoverCliTest, AnOutcomeModelFileReplacesTheShippedModel) {
+  const std::string dir = TempDir();
+  std::string model =
+      ReadText(std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/move_hand_to_grasp.kb");
+  const std::string row = "(ACQUIRE VISION 10            0   0   0  -1  -1   1)";
+  ASSERT_NE(model.find(row), std::string::npos);
+  std::ofstream(dir + "/vision.kb")
+      << model.replace(model.find(row), row.size(), "(ACQUIRE VISION 10 0 0 0 0 0 0)");
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 2 --seed 5 --out '" + dir +
+                        "/given' --outcome-model '" + dir + "/vision.kb'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("(MHTG-OUTCOMES of " + dir + "/vision.kb)"));
+  // the model the run scored is the file's: VISION's OUTSIDE-GRASP entry 0 (the shipped 1)
+  const nlohmann::json json = nlohmann::json::parse(ReadText(dir + "/given/discovery.json"));
+  EXPECT_EQ(json["shipped_matrix"]["VISION"]["OUTSIDE-GRASP"], 0);
+  EXPECT_EQ(json["shipped_matrix"]["TOUCH-TEST"]["OUTSIDE-GRASP"], -1);
+  EXPECT_THAT(ReadText(dir + "/given/summary.md"), HasSubstr("--outcome-model"));
+
+  std::ofstream(dir + "/broken.kb") << "(OUTCOME-MODEL M\n  (ACTION MOVE-HAND-TO-GRASP (rock))\n"
+                                       "  (OUTCOMES A B)\n  (FEEDBACK T 1))\n";
+  result = RunMend("discover --action move-hand-to-grasp --trials 2 --out '" + dir +
+                   "/b' --outcome-model '" + dir + "/broken.kb'");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(dir + "/broken.kb:4:"));
+  EXPECT_THAT(result.output, HasSubstr("--outcome-model " + dir +
+                                       "/broken.kb: the outcome model "
+                                       "has errors"));
+  std::ofstream(dir + "/other.kb")
+      << ReadText(std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/grasp_slide_out.kb");
+  result = RunMend("discover --action move-hand-to-grasp --trials 2 --out '" + dir +
+                   "/o' --outcome-model '" + dir + "/other.kb'");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("has no outcome model of MOVE-HAND-TO-GRASP"));
+}
+
 }  // namespace
 }  // namespace mend::tools

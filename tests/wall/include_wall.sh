@@ -31,6 +31,7 @@ readonly -A kCampaignLayers=(
   [pictures]='io core recovery sim render'
   [runner]='records pictures report summary trial config io core recovery sim render'
   [discovery]='runner records trial config io core recovery sim render'
+  [learning]='discovery summary config core recovery'
 )
 
 # The includes of tools/campaign/$2 under $1 that its layer does not allow.

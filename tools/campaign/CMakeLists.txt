@@ -6,6 +6,7 @@
 #   pictures               failure trees and snapshots (render/)
 #   runner                 campaigns on worker threads: files, resume, shards, merge
 #   discovery              outcome discovery on the runner
+#   learning               outcome models fitted to discovery's readings
 add_subdirectory(io)
 add_subdirectory(config)
 add_subdirectory(summary)
@@ -15,7 +16,9 @@ add_subdirectory(records)
 add_subdirectory(pictures)
 add_subdirectory(runner)
 add_subdirectory(discovery)
+add_subdirectory(learning)
 
 # mend_experiment: everything above, for the command line (tools/cli/) and the benchmarks
 add_library(mend_experiment INTERFACE)
-target_link_libraries(mend_experiment INTERFACE mend_campaign_runner mend_campaign_discovery)
+target_link_libraries(mend_experiment INTERFACE mend_campaign_runner mend_campaign_discovery
+                      mend_campaign_learning)

@@ -6,6 +6,7 @@ add_library(mend_cli
   cmd_check.cc
   cmd_discover.cc
   cmd_eye_eval.cc
+  cmd_learn.cc
   cmd_run.cc
   cmd_scenario.cc
   cmd_selftest.cc

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/diagnostic.h"
+#include "recovery/outcome_model_parser.h"
 #include "recovery/policy.h"
 #include "sim/physics/robot_index.h"
 #include "sim/physics/scene_stations.h"
@@ -105,6 +106,34 @@ ShippedKnowledge LoadShippedKnowledge(const std::filesystem::path& data_dir) {
       campaign::LoadOutcomeModels(data_dir.string(), *knowledge.value);
   if (!models) throw UsageError("the shipped outcome models have errors (above)");
   return {std::move(*knowledge.value), std::move(*models)};
+}
+
+recovery::OutcomeModels WithOutcomeModelFile(const recovery::OutcomeModels& shipped,
+                                             const std::string& path, const std::string& action,
+                                             const core::Knowledge& knowledge,
+                                             const std::string& option) {
+  const core::Parsed<recovery::OutcomeModels> loaded =
+      recovery::LoadOutcomeModelFiles({path}, knowledge);
+  for (const core::Diagnostic& d : loaded.diagnostics) {
+    if (d.severity == core::DiagnosticSeverity::kError) std::cerr << FormatDiagnostic(d) << "\n";
+  }
+  if (!loaded.ok())
+    throw UsageError(option + " " + path + ": the outcome model has errors (above)");
+  const recovery::OutcomeModel* given = loaded.value->Find(action);
+  if (given == nullptr) {
+    throw UsageError(option + " " + path + ": the file has no outcome model of " + action);
+  }
+  recovery::OutcomeModels models = shipped;
+  bool replaced = false;
+  for (recovery::OutcomeModel& model : models.models) {
+    if (model.action == action && model.applies_to == given->applies_to) {
+      model = *given;
+      replaced = true;
+      break;
+    }
+  }
+  if (!replaced) models.models.insert(models.models.begin(), *given);
+  return models;
 }
 
 }  // namespace mend::tools

@@ -36,6 +36,15 @@ struct ShippedKnowledge {
 };
 ShippedKnowledge LoadShippedKnowledge(const std::filesystem::path& data_dir);
 
+// `shipped`'s outcome models with the one of `action` replaced by the model of `action` in
+// the outcome-model file `path` (e.g. written by `mend learn`), checked against `knowledge`.
+// Throws UsageError (after printing the file's diagnostics, FILE:LINE: error: ...) when it has
+// errors or no model of `action`; `option` names the flag in the message.
+recovery::OutcomeModels WithOutcomeModelFile(const recovery::OutcomeModels& shipped,
+                                             const std::string& path, const std::string& action,
+                                             const core::Knowledge& knowledge,
+                                             const std::string& option);
+
 }  // namespace mend::tools
 
 #endif  // MEND_TOOLS_CLI_CAMPAIGN_SETUP_H_

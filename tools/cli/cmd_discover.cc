@@ -42,6 +42,7 @@ struct DiscoverOptions {
   int jobs = 0;        // 0: not given, the hardware threads
   std::string out;
   std::string policy = "moa";  // "mend": also run the whole FRA, DECIDER, MOA chain
+  std::string outcome_model;   // a file whose model of the action replaces the shipped one
 };
 
 std::string ActionOrThrow(const std::string& name) {
@@ -133,7 +134,11 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   const core::Knowledge* knowledge = &shipped.knowledge;
-  const recovery::OutcomeModels* models = &shipped.models;
+  const recovery::OutcomeModels given =
+      options.outcome_model.empty() ? shipped.models
+                                    : WithOutcomeModelFile(shipped.models, options.outcome_model,
+                                                           action, *knowledge, "--outcome-model");
+  const recovery::OutcomeModels* models = &given;
   const recovery::OutcomeModel* model = models->Find(action);
   if (model == nullptr) throw campaign::UsageError("no outcome model of " + action + " is shipped");
 
@@ -158,9 +163,10 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
     std::fprintf(stderr, "discover: %d/%d trials (%.1f trials/s)\n", done, total,
                  s > 0 ? done / s : 0.0);
   };
-  std::cout << "mend discover: " << action << " (" << model->name << "), " << options.trials
-            << " trials, seed " << options.seed << ", " << run.jobs << " worker thread(s)"
-            << std::endl;
+  std::cout << "mend discover: " << action << " (" << model->name
+            << (options.outcome_model.empty() ? "" : " of " + options.outcome_model) << "), "
+            << options.trials << " trials, seed " << options.seed << ", " << run.jobs
+            << " worker thread(s)" << std::endl;
   const campaign::DiscoveryCampaign campaign = campaign::RunDiscovery(run, *knowledge, *model);
   const campaign::DiscoveryTables tables = campaign::TabulateDiscovery(campaign.records, *model);
 
@@ -226,6 +232,9 @@ void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
                    "report its accuracy (chain_accuracy)")
       ->check(CLI::IsMember({"moa", "mend"}))
       ->capture_default_str();
+  command->add_option("--outcome-model", options->outcome_model,
+                      "An outcome-model file (e.g. written by `mend learn`) whose model of the "
+                      "action replaces the shipped one, for MOA and the chain alike");
   command->callback([=] { *exit_code = RunDiscover(*global, *options); });
 }
 
