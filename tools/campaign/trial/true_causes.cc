@@ -95,9 +95,10 @@ std::string LocateInaccuracy(const core::ObjectDescriptor& estimate, const sim::
     return text;
   }
   const double palm = core::GraspFrame(estimate, tuning).position[2] + kPalmAboveGrasp;
-  const double palm_if_right = std::max(rock.centre[2], bottom + tuning.fingertip_beyond_grasp +
-                                                            tuning.fingertip_above_support) +
-                               kPalmAboveGrasp;
+  core::ObjectDescriptor right = estimate;  // the estimate the rock itself would give
+  right.location = rock.centre;
+  right.support_level = bottom;
+  const double palm_if_right = core::GraspFrame(right, tuning).position[2] + kPalmAboveGrasp;
   if (palm < top - kMoveToTolerance && palm_if_right >= top - kMoveToTolerance) {
     std::snprintf(text, sizeof text, "the palm sent %.0f mm into the rock's top",
                   (top - palm) * 1000);
