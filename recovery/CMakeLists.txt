@@ -21,6 +21,8 @@ add_library(mend_recovery
   mend_recovery_handler.cc
   moa_recovery_handler.cc
   multiple_outcome_analysis.cc
+  bayes_outcome_analysis.cc
+  outcome_belief.cc
   policy.cc
   replan_recovery_handler.cc
   retry_recovery_handler.cc

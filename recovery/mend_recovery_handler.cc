@@ -25,7 +25,7 @@ core::RecoveryDecision MendRecoveryHandler::Recover(core::RecoveryContext& conte
     }
     return budget().Decide(context, fra_patch, decided, std::move(episode));
   }
-  episode.outcome = RunOutcomeAnalysis(*model, context);
+  episode.outcome = RunOutcomeAnalysis(*model, context, {}, bayes_);
   const std::string summary = decided + MoaSummary(*episode.outcome);
   switch (episode.outcome->result) {
     case OutcomeAnalysis::Result::kIdentified: {

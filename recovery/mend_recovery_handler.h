@@ -6,6 +6,9 @@
 #ifndef MEND_RECOVERY_MEND_RECOVERY_HANDLER_H_
 #define MEND_RECOVERY_MEND_RECOVERY_HANDLER_H_
 
+#include <optional>
+
+#include "recovery/bayes_outcome_analysis.h"
 #include "recovery/fra_recovery_handler.h"
 #include "recovery/outcome_model.h"
 
@@ -13,13 +16,16 @@ namespace mend::recovery {
 
 class MendRecoveryHandler : public BudgetedRecoveryHandler {
  public:
-  explicit MendRecoveryHandler(const OutcomeModels& models, FraOptions options = {})
-      : BudgetedRecoveryHandler(options.max_patches), models_(models) {}
+  // With `bayes`: policy mend-bayes, the probabilistic MOA after FRA and DECIDER.
+  explicit MendRecoveryHandler(const OutcomeModels& models, FraOptions options = {},
+                               std::optional<BayesOptions> bayes = std::nullopt)
+      : BudgetedRecoveryHandler(options.max_patches), models_(models), bayes_(std::move(bayes)) {}
 
   core::RecoveryDecision Recover(core::RecoveryContext& context) override;
 
  private:
   const OutcomeModels& models_;
+  std::optional<BayesOptions> bayes_;
 };
 
 }  // namespace mend::recovery

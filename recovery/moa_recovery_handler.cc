@@ -34,7 +34,8 @@ class RoutineTestReader : public OutcomeTestReader {
 }  // namespace
 
 OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryContext& context,
-                                   const ReadingFilter& filter) {
+                                   const ReadingFilter& filter,
+                                   const std::optional<BayesOptions>& bayes) {
   const core::TraceNode* node = context.trace.Find(context.failed_node);
   const core::ActionRoutines* routines =
       node == nullptr ? nullptr : context.actions.Find(node->call.action);
@@ -47,8 +48,14 @@ OutcomeAnalysis RunOutcomeAnalysis(const OutcomeModel& model, core::RecoveryCont
   const std::string frame = "FAILURE-HAND-" + std::to_string(context.failed_node);
   const core::HandFrame failure_hand = context.world.hand().frame;
   context.world.AddFrame({frame, failure_hand});
-  const core::MoaInput input{node->call, context.replies, failure_hand, context.failure};
+  const core::MoaInput input{node->call,
+                             context.replies,
+                             failure_hand,
+                             context.failure,
+                             /*from_failure_hand=*/bayes.has_value(),
+                             context.world.hand().finger_separation};
   RoutineTestReader reader(*routines, input, context, filter);
+  if (bayes) return AnalyseOutcomesBayes(model, reader, node->call.args, frame, *bayes);
   return AnalyseOutcomes(model, reader, node->call.args, frame);
 }
 
@@ -78,7 +85,7 @@ core::RecoveryDecision MoaRecoveryHandler::Recover(core::RecoveryContext& contex
     episode.why = "no outcome model for " + (node ? node->call.action : std::string("the action"));
     return budget().Decide(context, PatchPlan{}, "MOA: ", std::move(episode));
   }
-  episode.outcome = RunOutcomeAnalysis(*model, context);
+  episode.outcome = RunOutcomeAnalysis(*model, context, {}, bayes_);
   const PatchPlan patch = OutcomePatch(*episode.outcome, context.knowledge);
   episode.why = patch.why;
   return budget().Decide(context, patch, MoaSummary(*episode.outcome), std::move(episode));

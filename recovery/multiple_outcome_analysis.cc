@@ -1,6 +1,7 @@
 #include "recovery/multiple_outcome_analysis.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 
 namespace mend::recovery {
@@ -140,7 +141,7 @@ OutcomeAnalysis AnalyseOutcomes(const OutcomeModel& model, OutcomeTestReader& re
   Elimination state(model);
   std::set<std::string> run;
   auto record = [&](const OutcomeTest& test, TestReading reading) {
-    OutcomeTestRun entry{test.name, test.kind, std::move(reading), {}, {}};
+    OutcomeTestRun entry{test.name, test.kind, std::move(reading), {}, {}, {}};
     if (entry.reading.status == TestReading::Status::kRead) {
       entry.eliminated = state.Apply(test, entry.reading.value);
     }
@@ -182,11 +183,17 @@ OutcomeAnalysis AnalyseOutcomes(const OutcomeModel& model, OutcomeTestReader& re
   }
   analysis.result = OutcomeAnalysis::Result::kIdentified;
   analysis.identified = Joined(analysis.remaining, "|");
-  if (const OutcomeRecovery* recovery = model.RecoveryOf(analysis.remaining.front())) {
-    analysis.recovery = Bind(model, *recovery, args, failure_frame);
-  }
+  analysis.recovery = BoundRecovery(model, analysis.remaining.front(), args, failure_frame);
   analysis.why = "outcome " + analysis.identified + " identified";
   return analysis;
+}
+
+std::vector<core::Step> BoundRecovery(const OutcomeModel& model, std::string_view outcome,
+                                      const std::vector<std::string>& args,
+                                      const std::string& failure_frame) {
+  const OutcomeRecovery* recovery = model.RecoveryOf(outcome);
+  return recovery == nullptr ? std::vector<core::Step>{}
+                             : Bind(model, *recovery, args, failure_frame);
 }
 
 std::string DescribeTests(const OutcomeAnalysis& analysis) {
@@ -199,6 +206,13 @@ std::string DescribeTests(const OutcomeAnalysis& analysis) {
       continue;
     }
     text += test.reading.value ? "true" : "false";
+    if (!test.posterior.empty()) {
+      const auto best = std::max_element(test.posterior.begin(), test.posterior.end());
+      char share[16];
+      std::snprintf(share, sizeof share, " %.2f)", *best);
+      text += " (" + test.remaining.at(best - test.posterior.begin()) + share;
+      continue;
+    }
     text += test.eliminated.empty() ? " (eliminated nothing)"
                                     : " (eliminated " + Joined(test.eliminated) + ")";
   }

@@ -33,6 +33,8 @@ struct OutcomeTestRun {
   core::TestReading reading;
   std::vector<std::string> eliminated;  // outcomes this answer removed
   std::vector<std::string> remaining;   // the candidates after it
+  // the probabilistic MOA: the posterior over the model's outcomes after it (else empty)
+  std::vector<double> posterior;
 };
 
 struct OutcomeAnalysis {
@@ -48,10 +50,20 @@ struct OutcomeAnalysis {
   std::string identified;                 // kIdentified: the outcome ("A|B" when several)
   std::vector<core::Step> recovery;       // kIdentified: its steps, arguments bound
   std::string why;                        // one sentence for reports
+  // The probabilistic MOA (recovery/bayes_outcome_analysis.h): the posterior at the end, one
+  // per outcome of the model, and the natural log of the readings' likelihood; else empty.
+  std::vector<double> posterior;
+  std::optional<double> log_likelihood;
 };
 
 // "identified", "ambiguous", "anomaly".
 std::string_view OutcomeResultName(OutcomeAnalysis::Result result);
+
+// The recoveries' steps of `outcome` with the parameters bound to `args` and FAILURE-HAND to
+// `failure_frame`; empty when it has none.
+std::vector<core::Step> BoundRecovery(const OutcomeModel& model, std::string_view outcome,
+                                      const std::vector<std::string>& args,
+                                      const std::string& failure_frame);
 
 // Runs the analysis of `model` with `reader`. The recovery's parameters are bound to `args`
 // (the failed call's arguments) and FAILURE-HAND to `failure_frame` (a frame name).
@@ -59,7 +71,8 @@ OutcomeAnalysis AnalyseOutcomes(const OutcomeModel& model, OutcomeTestReader& re
                                 const std::vector<std::string>& args,
                                 const std::string& failure_frame);
 
-// "HAND-ON-OBJECT true (eliminated PALM-TOUCH IN-GRASP OUTSIDE-GRASP); LEFT-BUMP-TEST ...".
+// "HAND-ON-OBJECT true (eliminated PALM-TOUCH IN-GRASP OUTSIDE-GRASP); LEFT-BUMP-TEST ...";
+// after the probabilistic MOA's readings, the most likely outcome: "(IN-GRASP 0.93)".
 std::string DescribeTests(const OutcomeAnalysis& analysis);
 
 }  // namespace mend::recovery

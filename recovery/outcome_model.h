@@ -22,6 +22,13 @@ inline constexpr std::string_view kFailureHand = "FAILURE-HAND";
 // The cost Matrix() gives a feedback test: free to read, but TestMatrix costs are positive.
 inline constexpr double kFeedbackMatrixCost = 0.001;
 
+// How often a test read true in one outcome, in the failures a model was learned from
+// (`mend learn`): `true_count` of `count`.
+struct ReadingCount {
+  int true_count = 0;
+  int count = 0;
+};
+
 // A row of the test matrix: a test and what it must be in each outcome.
 struct OutcomeTest {
   enum class Kind {
@@ -32,6 +39,8 @@ struct OutcomeTest {
   Kind kind = Kind::kFeedback;
   double cost = 0;  // kAcquire: relative cost (seconds of robot time, roughly); 0 for feedback
   std::vector<int> entries;  // one per outcome of the model: 1, -1 or 0
+  // The READINGS clause (a learned model): one count per outcome; empty when not given.
+  std::vector<ReadingCount> readings;
   core::SourceLocation where;
 };
 
@@ -66,7 +75,14 @@ struct OutcomeModel {
   std::vector<OutcomeTest> tests;  // feedback tests first is usual, but any order is kept
   std::vector<AcquireRule> rules;
   std::vector<OutcomeRecovery> recoveries;  // one per outcome
-  core::SourceLocation where;               // of the model's name
+  // The FREQUENCIES clause (a learned model): how many of the failures it was learned from
+  // each outcome was, one per outcome; empty when not given.
+  std::vector<int> frequencies;
+  // The ANOMALY-THRESHOLD clause (a learned model): the natural log of the readings'
+  // likelihood under the catalogued outcomes below which the probabilistic MOA calls the state
+  // an anomaly (recovery/bayes_outcome_analysis.h).
+  std::optional<double> anomaly_threshold;
+  core::SourceLocation where;  // of the model's name
 
   // Index of `outcome` / `test`, or -1.
   int OutcomeIndex(std::string_view outcome) const;

@@ -19,8 +19,9 @@ using core::SExpr;
 using core::SourceLocation;
 
 const std::vector<std::string>& ClauseNames() {
-  static const std::vector<std::string> names = {"ACTION",  "APPLIES-TO",   "OUTCOMES", "FEEDBACK",
-                                                 "ACQUIRE", "ACQUIRE-WHEN", "RECOVERY"};
+  static const std::vector<std::string> names = {
+      "ACTION",       "APPLIES-TO", "OUTCOMES", "FEEDBACK",    "ACQUIRE",
+      "ACQUIRE-WHEN", "RECOVERY",   "READINGS", "FREQUENCIES", "ANOMALY-THRESHOLD"};
   return names;
 }
 
@@ -91,6 +92,9 @@ class ModelReader {
     }
     for (const SExpr* clause : clauses["ACQUIRE-WHEN"]) ReadRule(*clause);
     for (const SExpr* clause : clauses["RECOVERY"]) ReadRecovery(*clause);
+    for (const SExpr* clause : clauses["READINGS"]) ReadReadings(*clause);
+    if (const SExpr* frequencies = Once(clauses["FREQUENCIES"])) ReadFrequencies(*frequencies);
+    if (const SExpr* threshold = Once(clauses["ANOMALY-THRESHOLD"])) ReadThreshold(*threshold);
     for (std::size_t i = 0; i < model_.outcomes.size(); ++i) {
       if (model_.RecoveryOf(model_.outcomes[i]) != nullptr) continue;
       Error(outcome_where_[i], "outcome '" + model_.outcomes[i] +
@@ -342,6 +346,98 @@ class ModelReader {
       recovery.steps.push_back(std::move(step));
     }
     model_.recoveries.push_back(std::move(recovery));
+  }
+
+  // A count of the failures learned from: a whole number from 0.
+  static std::optional<int> Count(std::string_view text) {
+    const core::Converted<std::int64_t> value = core::ToInteger(text, 0, 1'000'000'000);
+    if (!value.ok()) return std::nullopt;
+    return static_cast<int>(*value.value);
+  }
+
+  // Reports a clause with the wrong number of per-outcome items.
+  bool OnePerOutcome(const SExpr& clause, std::size_t first, const std::string& what) {
+    const std::size_t wanted = model_.outcomes.size();
+    const std::size_t found = clause.items.size() - first;
+    if (!outcomes_ok_ || found == wanted) return outcomes_ok_;
+    Error(found < wanted ? clause.items.front() : clause.items[first + wanted],
+          "expected " + std::to_string(wanted) + " " + what + " (one per outcome), found " +
+              std::to_string(found));
+    return false;
+  }
+
+  // (READINGS TEST k/n ...): the test read true in k of the n failures of each outcome.
+  void ReadReadings(const SExpr& clause) {
+    const std::vector<SExpr>& items = clause.items;
+    if (items.size() < 2) {
+      Error(items.front(), "READINGS needs a test name and one count k/n per outcome");
+      return;
+    }
+    const int index = model_.TestIndex(core::ToString(items[1]));
+    if (index < 0) {
+      std::vector<std::string> names;
+      for (const OutcomeTest& test : model_.tests) names.push_back(test.name);
+      Error(items[1], core::QuoteForm(items[1]) + " is not a test of " + model_.name +
+                          core::DidYouMean(core::ToString(items[1]), names));
+      return;
+    }
+    OutcomeTest& test = model_.tests[index];
+    if (!test.readings.empty()) {
+      Error(items[1], "READINGS of " + test.name + " are given twice");
+      return;
+    }
+    std::vector<ReadingCount> readings;
+    bool ok = OnePerOutcome(clause, 2, "counts");
+    for (std::size_t i = 2; i < items.size(); ++i) {
+      const std::string text = items[i].is_atom() ? items[i].atom : "";
+      const std::size_t slash = text.find('/');
+      const std::optional<int> k =
+          slash == std::string::npos ? std::nullopt : Count(text.substr(0, slash));
+      const std::optional<int> n =
+          slash == std::string::npos ? std::nullopt : Count(text.substr(slash + 1));
+      if (!k || !n || *k > *n) {
+        Error(items[i], "expected a count k/n (k true readings of n, 0 <= k <= n), found " +
+                            core::QuoteForm(items[i]));
+        ok = false;
+        continue;
+      }
+      readings.push_back({*k, *n});
+    }
+    if (ok) test.readings = std::move(readings);
+  }
+
+  // (FREQUENCIES n ...): how many failures of each outcome the model was learned from.
+  void ReadFrequencies(const SExpr& clause) {
+    bool ok = OnePerOutcome(clause, 1, "counts");
+    std::vector<int> frequencies;
+    for (std::size_t i = 1; i < clause.items.size(); ++i) {
+      const std::optional<int> n =
+          clause.items[i].is_atom() ? Count(clause.items[i].atom) : std::nullopt;
+      if (!n) {
+        Error(clause.items[i], "expected a count (a whole number from 0), found " +
+                                   core::QuoteForm(clause.items[i]));
+        ok = false;
+        continue;
+      }
+      frequencies.push_back(*n);
+    }
+    if (ok) model_.frequencies = std::move(frequencies);
+  }
+
+  // (ANOMALY-THRESHOLD x): a natural log of a likelihood, at most 0.
+  void ReadThreshold(const SExpr& clause) {
+    const std::vector<SExpr>& items = clause.items;
+    const core::Converted<double> value =
+        items.size() == 2 && items[1].is_atom()
+            ? core::ToNumber(items[1].atom, -HUGE_VAL, 0)
+            : core::Converted<double>{std::nullopt, "not one number"};
+    if (!value.ok()) {
+      Error(items.size() == 2 ? items[1] : items.front(),
+            "ANOMALY-THRESHOLD takes one log-likelihood (a number at most 0), e.g. "
+            "(ANOMALY-THRESHOLD -6.5)");
+      return;
+    }
+    model_.anomaly_threshold = *value.value;
   }
 
   // A step argument: one of the ACTION's parameters or FAILURE-HAND.

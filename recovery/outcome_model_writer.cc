@@ -57,6 +57,13 @@ std::string OutcomeModelText(const OutcomeModel& model, const OutcomeModelNotes&
     const std::string comments =
         i < notes.test_comments.size() ? Comments(notes.test_comments[i], "  ") : "";
     clauses.push_back({comments, line + ")"});
+    if (!test.readings.empty()) {
+      std::string counts = "(READINGS " + test.name;
+      for (const ReadingCount& count : test.readings) {
+        counts += " " + std::to_string(count.true_count) + "/" + std::to_string(count.count);
+      }
+      clauses.push_back({"", counts + ")"});
+    }
   }
   for (const AcquireRule& rule : model.rules) {
     clauses.push_back({"", "(ACQUIRE-WHEN " + rule.test + Joined(rule.if_any) + ")"});
@@ -69,6 +76,15 @@ std::string OutcomeModelText(const OutcomeModel& model, const OutcomeModelNotes&
       if (!step.args.empty()) line += " " + Listed(step.args);
     }
     clauses.push_back({"", line + ")"});
+  }
+  if (!model.frequencies.empty()) {
+    std::string line = "(FREQUENCIES";
+    for (const int n : model.frequencies) line += " " + std::to_string(n);
+    clauses.push_back({Comments(notes.frequencies, "  "), line + ")"});
+  }
+  if (model.anomaly_threshold) {
+    clauses.push_back({Comments(notes.anomaly_threshold, "  "),
+                       "(ANOMALY-THRESHOLD " + CostText(*model.anomaly_threshold) + ")"});
   }
   std::string text = Comments(notes.header, "") + "(OUTCOME-MODEL " + model.name;
   for (const auto& [comments, line] : clauses) text += "\n" + comments + "  " + line;

@@ -23,9 +23,14 @@ class NoneRecoveryHandler : public RecordingRecoveryHandler {
   }
 };
 
-constexpr std::pair<Policy, std::string_view> kPolicies[] = {
-    {Policy::kNone, "none"}, {Policy::kRetry, "retry"}, {Policy::kReplan, "replan"},
-    {Policy::kFra, "fra"},   {Policy::kMoa, "moa"},     {Policy::kMend, "mend"}};
+constexpr std::pair<Policy, std::string_view> kPolicies[] = {{Policy::kNone, "none"},
+                                                             {Policy::kRetry, "retry"},
+                                                             {Policy::kReplan, "replan"},
+                                                             {Policy::kFra, "fra"},
+                                                             {Policy::kMoa, "moa"},
+                                                             {Policy::kMend, "mend"},
+                                                             {Policy::kMoaBayes, "moa-bayes"},
+                                                             {Policy::kMendBayes, "mend-bayes"}};
 
 const OutcomeModels& ModelsOf(const PolicyOptions& options) {
   static const OutcomeModels kNoModels;
@@ -46,6 +51,11 @@ std::optional<Policy> ParsePolicy(std::string_view name) {
     if (spelled == name) return value;
   }
   return std::nullopt;
+}
+
+bool UsesOutcomeModels(Policy policy) {
+  return policy == Policy::kMoa || policy == Policy::kMend || policy == Policy::kMoaBayes ||
+         policy == Policy::kMendBayes;
 }
 
 std::vector<std::string> PolicyNames() {
@@ -69,6 +79,10 @@ std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(Policy policy,
       return std::make_unique<MoaRecoveryHandler>(ModelsOf(options), options.fra);
     case Policy::kMend:
       return std::make_unique<MendRecoveryHandler>(ModelsOf(options), options.fra);
+    case Policy::kMoaBayes:
+      return std::make_unique<MoaRecoveryHandler>(ModelsOf(options), options.fra, options.bayes);
+    case Policy::kMendBayes:
+      return std::make_unique<MendRecoveryHandler>(ModelsOf(options), options.fra, options.bayes);
   }
   return std::make_unique<NoneRecoveryHandler>();
 }

@@ -1,7 +1,8 @@
 // Recovery policies, chosen with `--policy`: `none` aborts at the first failure; `retry`
 // repeats the failed action and `replan` locates again and re-enters the plan (the baselines of
 // thesis 1.3, no failure analysis); `fra` is failure reason analysis with PLAN-PATCHER (chapter
-// 4); `moa` multiple outcome analysis alone (chapter 5); `mend` both, joined by DECIDER (5.5).
+// 4); `moa` multiple outcome analysis alone (chapter 5); `mend` both, joined by DECIDER (5.5);
+// `moa-bayes` and `mend-bayes` the last two with the probabilistic MOA (issue 21).
 #ifndef MEND_RECOVERY_POLICY_H_
 #define MEND_RECOVERY_POLICY_H_
 
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "recovery/bayes_outcome_analysis.h"
 #include "recovery/fra_recovery_handler.h"
 #include "recovery/outcome_model.h"
 #include "recovery/recording_recovery_handler.h"
@@ -24,13 +26,19 @@ enum class Policy {
   kFra,     // failure reason analysis + PLAN-PATCHER
   kMoa,     // multiple outcome analysis + the outcome's recovery
   kMend,    // FRA, DECIDER, MOA for COMPLEX reasons, PLAN-PATCHER
+  // issue 21: the same, with the probabilistic MOA (recovery/bayes_outcome_analysis.h)
+  kMoaBayes,   // kMoa with it
+  kMendBayes,  // kMend with it
 };
 
-// "none", "retry", "replan", "fra", "moa", "mend".
+// "none", "retry", "replan", "fra", "moa", "mend", "moa-bayes", "mend-bayes".
 std::string_view PolicyName(Policy policy);
 
 // The policy spelled `name`, or nothing.
 std::optional<Policy> ParsePolicy(std::string_view name);
+
+// Whether `policy` runs multiple outcome analysis (and so needs the outcome models).
+bool UsesOutcomeModels(Policy policy);
 
 // Every policy name, in declaration order (for --help and "did you mean").
 std::vector<std::string> PolicyNames();
@@ -42,6 +50,8 @@ struct PolicyOptions {
   // The outcome models for kMoa and kMend (not owned; must outlive the handler). None: no
   // action has a model, so MOA never applies.
   const OutcomeModels* outcome_models = nullptr;
+  // kMoaBayes and kMendBayes: the probabilistic MOA's options.
+  BayesOptions bayes;
 };
 
 // A new handler for `policy`, one per trial (or Reset between trials); its episodes() say

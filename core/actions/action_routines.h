@@ -98,6 +98,13 @@ struct MoaInput {
   const std::vector<PrimitiveReply>& replies;  // feedback of the failed node's primitives
   const HandFrame& failure_hand;               // the hand at the failure (5.2.4)
   const NodeFailure& failure;
+  // Each information-gathering action first puts the hand back where the failure left it
+  // (fingers open), so that its reading does not depend on the tests run before it (the
+  // probabilistic MOA, whose likelihoods were measured from the failure state).
+  bool from_failure_hand = false;
+  // The fingers' separation at the failure (m), which that return restores; negative: unknown
+  // (the separation is left as it is).
+  double failure_separation = -1;
 };
 
 // One test's result.

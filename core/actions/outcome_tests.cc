@@ -154,6 +154,29 @@ TestReading VisionTest(const MoaInput& input, const ObjectDescriptor& object,
                        along * 1000, across * 1000, separation * 1000));
 }
 
+// The hand back where the failure left it before a test (MoaInput::from_failure_hand): up
+// clear of where it is and of the failure point, the fingers as they were, over the point, and
+// down. Nothing when it is there already, so the first test runs exactly as from the failure.
+void ReturnToFailureHand(const MoaInput& input, InformationGatherer& gatherer,
+                         const WorldModel& world, const ActionTuning& tuning) {
+  const HandFrame& failure = input.failure_hand;
+  const HandDescriptor& hand = world.hand();
+  const Vec3 offset = hand.frame.position - failure.position;
+  const bool fingers_as_they_were =
+      input.failure_separation < 0 ||
+      std::fabs(hand.finger_separation - input.failure_separation) < 0.001;
+  if (std::sqrt(Dot(offset, offset)) < 0.005 && fingers_as_they_were) return;  // within 5 mm
+  const double travel = std::max(hand.frame.position[2], failure.position[2]) + tuning.bump_lift;
+  Vec3 up = hand.frame.position;
+  up[2] = travel;
+  Vec3 over = failure.position;
+  over[2] = travel;
+  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  if (!fingers_as_they_were) gatherer.Acquire(Primitive::Separate(input.failure_separation));
+  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, over)));
+  gatherer.Acquire(Primitive::MoveTo(failure));
+}
+
 }  // namespace
 
 TestReading ReadHandToGraspFeedback(std::string_view test, const MoaInput& input,
@@ -211,6 +234,7 @@ TestReading RunHandToGraspInformationTest(std::string_view test, const MoaInput&
   const ObjectDescriptor* found = world->FindObject(Arg(input.call, 0));
   if (found == nullptr || !found->located) return TestReading::NoReading("no located object");
   const ObjectDescriptor object = *found;
+  if (input.from_failure_hand) ReturnToFailureHand(input, gatherer, *world, tuning);
   if (test == "TOUCH-TEST") return TouchTest(gatherer, *world, tuning);
   if (test == "LEFT-BUMP-TEST") return BumpTest(+1, input, object, gatherer, *world, tuning);
   if (test == "RIGHT-BUMP-TEST") return BumpTest(-1, input, object, gatherer, *world, tuning);

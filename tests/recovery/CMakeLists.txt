@@ -11,8 +11,11 @@ mend_add_test(recovery_test_selection_test SOURCES test_selection_test.cc LIBS m
 mend_add_test(recovery_test_policy_test SOURCES test_policy_test.cc LIBS mend_recovery)
 mend_add_test(recovery_outcome_model_parser_test
   SOURCES outcome_model_parser_test.cc outcome_model_loader_test.cc outcome_model_writer_test.cc
+          outcome_model_learned_parser_test.cc
   LIBS mend_recovery)
 mend_add_test(recovery_multiple_outcome_analysis_test SOURCES multiple_outcome_analysis_test.cc
   LIBS mend_recovery)
 mend_add_test(recovery_mend_recovery_handler_test SOURCES mend_recovery_handler_test.cc
   LIBS mend_recovery mend_core_testing)
+mend_add_test(recovery_bayes_outcome_analysis_test SOURCES bayes_outcome_analysis_test.cc
+  LIBS mend_recovery)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "recovery/outcome_model_parser.h"
+#include "tests/recovery/outcome_model_test_support.h"
 
 namespace mend::recovery {
 namespace {
@@ -33,7 +34,14 @@ void ExpectSameModel(const OutcomeModel& a, const OutcomeModel& b) {
     EXPECT_EQ(a.tests[i].kind, b.tests[i].kind) << a.tests[i].name;
     EXPECT_EQ(a.tests[i].cost, b.tests[i].cost) << a.tests[i].name;
     EXPECT_EQ(a.tests[i].entries, b.tests[i].entries) << a.tests[i].name;
+    ASSERT_EQ(a.tests[i].readings.size(), b.tests[i].readings.size()) << a.tests[i].name;
+    for (std::size_t o = 0; o < a.tests[i].readings.size(); ++o) {
+      EXPECT_EQ(a.tests[i].readings[o].true_count, b.tests[i].readings[o].true_count);
+      EXPECT_EQ(a.tests[i].readings[o].count, b.tests[i].readings[o].count);
+    }
   }
+  EXPECT_EQ(a.frequencies, b.frequencies);
+  EXPECT_EQ(a.anomaly_threshold, b.anomaly_threshold);
   ASSERT_EQ(a.rules.size(), b.rules.size());
   for (std::size_t i = 0; i < a.rules.size(); ++i) {
     EXPECT_EQ(a.rules[i].test, b.rules[i].test);
@@ -88,6 +96,23 @@ TEST(OutcomeModelWriterTest, NotesAreCommentsBeforeTheModelAndAboveTheirRows) {
             "  (ACQUIRE-WHEN T2 A)\n"
             "  (RECOVERY A NULL-PLAN)\n"
             "  (RECOVERY B OPEN APPROACH (rock)))\n");
+}
+
+TEST(OutcomeModelWriterTest, ALearnedModelsCountsAndThresholdReadBackExactly) {
+  OutcomeModel model = ParseOrFail(test::Edited(0, ""), "m.kb").models.front();
+  model.tests[0].readings = {{9, 10}, {0, 12}, {3, 7}};
+  model.frequencies = {10, 12, 7};
+  model.anomaly_threshold = -4.099857119188542;
+  OutcomeModelNotes notes;
+  notes.anomaly_threshold = {"calibrated"};
+  const std::string text = OutcomeModelText(model, notes);
+  EXPECT_NE(text.find("  (FEEDBACK F 1 -1 0)\n  (READINGS F 9/10 0/12 3/7)\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("  (FREQUENCIES 10 12 7)\n  ; calibrated\n"
+                      "  (ANOMALY-THRESHOLD -4.099857119188542))"),
+            std::string::npos)
+      << text;
+  ExpectSameModel(ParseOrFail(text, "learned.kb").models.front(), model);
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 TEST(PolicyTest, NamesParseBack) {
-  EXPECT_THAT(PolicyNames(), ElementsAre("none", "retry", "replan", "fra", "moa", "mend"));
+  EXPECT_THAT(PolicyNames(), ElementsAre("none", "retry", "replan", "fra", "moa", "mend",
+                                         "moa-bayes", "mend-bayes"));
   for (const std::string& name : PolicyNames()) {
     ASSERT_TRUE(ParsePolicy(name).has_value()) << name;
     EXPECT_EQ(PolicyName(*ParsePolicy(name)), name);
@@ -29,11 +30,20 @@ TEST(PolicyTest, NamesParseBack) {
 }
 
 TEST(PolicyTest, NamesFollowTheDeclarationOrder) {
-  const Policy all[] = {Policy::kNone, Policy::kRetry, Policy::kReplan,
-                        Policy::kFra,  Policy::kMoa,   Policy::kMend};
+  const Policy all[] = {Policy::kNone, Policy::kRetry, Policy::kReplan,   Policy::kFra,
+                        Policy::kMoa,  Policy::kMend,  Policy::kMoaBayes, Policy::kMendBayes};
   const std::vector<std::string> names = PolicyNames();
   ASSERT_EQ(names.size(), std::size(all));
   for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(PolicyName(all[i]), names[i]);
+}
+
+TEST(PolicyTest, OnlyTheMoaPoliciesUseTheOutcomeModels) {
+  EXPECT_EQ(PolicyName(Policy::kMoaBayes), "moa-bayes");
+  EXPECT_EQ(PolicyName(Policy::kMendBayes), "mend-bayes");
+  for (const std::string& name : PolicyNames()) {
+    const bool moa = name == "moa" || name == "mend" || name == "moa-bayes" || name == "mend-bayes";
+    EXPECT_EQ(UsesOutcomeModels(*ParsePolicy(name)), moa) << name;
+  }
 }
 
 TEST(PolicyTest, RetryAndReplanHandlersCarryTheirOptions) {

@@ -27,6 +27,9 @@ add_dependencies(tools_discover_cli_test mend)
 mend_add_test(tools_learn_cli_test SOURCES learn_cli_test.cc LIBS mend_cli)
 target_compile_definitions(tools_learn_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_learn_cli_test mend)
+mend_add_test(tools_outcome_model_cli_test SOURCES outcome_model_cli_test.cc LIBS mend_cli)
+target_compile_definitions(tools_outcome_model_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
+add_dependencies(tools_outcome_model_cli_test mend)
 add_subdirectory(campaign)
 # heavy: each SmokeCampaign case runs the whole smoke campaign (30 trials x 6 policies) in a
 # process of its own: 115-182 s each under ASan, 884 s of the 2,109 s the sanitizer suite's

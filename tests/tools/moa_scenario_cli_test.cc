@@ -144,11 +144,12 @@ TEST(MoaScenarioCliMiscTest, PolicyFraOnAMoaScenarioRelocatesInstead) {
   EXPECT_THAT(result.output, HasSubstr("patch: APPROACH(ROCK1); LOCATE-RELATIVE-TO-HAND(ROCK1)"));
 }
 
-TEST(MoaScenarioCliMiscTest, UnknownPolicyListsAllSix) {
+TEST(MoaScenarioCliMiscTest, UnknownPolicyListsThemAll) {
   auto result = RunMend("scenario moa-in-grasp --policy replanning");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.output, HasSubstr("--policy replanning: unknown policy; expected one of "
-                                       "none, retry, replan, fra, moa, mend"));
+                                       "none, retry, replan, fra, moa, mend, moa-bayes, "
+                                       "mend-bayes"));
 }
 
 }  // namespace

@@ -91,6 +91,12 @@ campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
   }
   if (flags.seed) config->seed = *flags.seed;
   if (!flags.policies.empty()) config->policies = SplitPolicies(flags.policies);
+  if (!flags.outcome_model.empty()) {
+    std::error_code error;
+    const std::filesystem::path full = std::filesystem::absolute(flags.outcome_model, error);
+    config->outcome_model =
+        (error ? std::filesystem::path(flags.outcome_model) : full).lexically_normal().string();
+  }
   CheckTaskScene(data_dir, *config);
   return *config;
 }
@@ -119,21 +125,29 @@ recovery::OutcomeModels WithOutcomeModelFile(const recovery::OutcomeModels& ship
   }
   if (!loaded.ok())
     throw UsageError(option + " " + path + ": the outcome model has errors (above)");
-  const recovery::OutcomeModel* given = loaded.value->Find(action);
-  if (given == nullptr) {
+  if (!action.empty() && loaded.value->Find(action) == nullptr) {
     throw UsageError(option + " " + path + ": the file has no outcome model of " + action);
   }
   recovery::OutcomeModels models = shipped;
-  bool replaced = false;
-  for (recovery::OutcomeModel& model : models.models) {
-    if (model.action == action && model.applies_to == given->applies_to) {
-      model = *given;
-      replaced = true;
-      break;
+  for (const recovery::OutcomeModel& given : loaded.value->models) {
+    bool replaced = false;
+    for (recovery::OutcomeModel& model : models.models) {
+      if (model.action == given.action && model.applies_to == given.applies_to) {
+        model = given;
+        replaced = true;
+        break;
+      }
     }
+    if (!replaced) models.models.insert(models.models.begin(), given);
   }
-  if (!replaced) models.models.insert(models.models.begin(), *given);
   return models;
+}
+
+recovery::OutcomeModels CampaignOutcomeModels(const ShippedKnowledge& shipped,
+                                              const campaign::CampaignConfig& config,
+                                              const std::string& option) {
+  if (config.outcome_model.empty()) return shipped.models;
+  return WithOutcomeModelFile(shipped.models, config.outcome_model, "", shipped.knowledge, option);
 }
 
 }  // namespace mend::tools

@@ -19,7 +19,8 @@ struct CampaignFlags {
   std::string config;  // empty: bench/campaigns/standard.toml
   std::optional<int> trials;
   std::optional<uint64_t> seed;
-  std::string policies;  // "none,mend"; empty: the file's
+  std::string policies;       // "none,mend"; empty: the file's
+  std::string outcome_model;  // --outcome-model FILE; empty: the file's campaign.outcome_model
 };
 
 // The config `flags` name with the flags applied, its task's scene loaded once to check it.
@@ -36,14 +37,21 @@ struct ShippedKnowledge {
 };
 ShippedKnowledge LoadShippedKnowledge(const std::filesystem::path& data_dir);
 
-// `shipped`'s outcome models with the one of `action` replaced by the model of `action` in
-// the outcome-model file `path` (e.g. written by `mend learn`), checked against `knowledge`.
-// Throws UsageError (after printing the file's diagnostics, FILE:LINE: error: ...) when it has
-// errors or no model of `action`; `option` names the flag in the message.
+// `shipped`'s outcome models with those of the outcome-model file `path` (e.g. written by
+// `mend learn`, checked against `knowledge`) in place of the ones for the same action and
+// reasons. Throws UsageError (after printing the file's diagnostics, FILE:LINE: error: ...)
+// when it has errors or, with `action` not empty, no model of `action`; `option` names the
+// flag or key in the message.
 recovery::OutcomeModels WithOutcomeModelFile(const recovery::OutcomeModels& shipped,
                                              const std::string& path, const std::string& action,
                                              const core::Knowledge& knowledge,
                                              const std::string& option);
+
+// The outcome models a campaign of `config` runs with: the shipped ones, or with the models of
+// its campaign.outcome_model file in their place; `option` names where the file was given.
+recovery::OutcomeModels CampaignOutcomeModels(const ShippedKnowledge& shipped,
+                                              const campaign::CampaignConfig& config,
+                                              const std::string& option = "campaign.outcome_model");
 
 }  // namespace mend::tools
 

@@ -45,8 +45,8 @@ struct CampaignOptions {
 };
 
 // The flags that choose what to run, which --merge takes from its shards.
-constexpr const char* kRunFlags[] = {"--config", "--trials", "--seed",
-                                     "--policy", "--shard",  "--resume"};
+constexpr const char* kRunFlags[] = {"--config", "--trials", "--seed",         "--policy",
+                                     "--shard",  "--resume", "--outcome-model"};
 
 // "I/N" -> (I, N), 0 <= I < N.
 std::pair<int, int> ParseShard(const std::string& text) {
@@ -90,10 +90,11 @@ int Merge(const std::filesystem::path& data_dir, const CampaignOptions& options)
   auto config =
       campaign::ParseCampaignConfig(merged.config_text, options.out + "/config.toml", &errors);
   if (!config) throw UsageError(options.out + "/config.toml: does not parse");
+  const recovery::OutcomeModels models = CampaignOutcomeModels(shipped, *config);
   const nlohmann::json summary = campaign::FinishCampaign(
       *config,
       {options.out, data_dir.string(), options.jobs, !options.no_pictures, merged.expected},
-      shipped.knowledge, &shipped.models);
+      shipped.knowledge, &models);
   PrintEnd(summary, options.out);
   return kExitOk;
 }
@@ -107,6 +108,9 @@ int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& optio
   const auto [shard_index, shard_count] =
       options.shard.empty() ? std::pair<int, int>{0, 1} : ParseShard(options.shard);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const recovery::OutcomeModels models = CampaignOutcomeModels(
+      shipped, config,
+      options.flags.outcome_model.empty() ? "campaign.outcome_model" : "--outcome-model");
   const int items = static_cast<int>(config.policies.size()) *
                     ((config.trials - shard_index + shard_count - 1) / shard_count);
   campaign::CampaignRunOptions run;
@@ -132,14 +136,14 @@ int RunCampaignCommand(const GlobalOptions& global, const CampaignOptions& optio
   };
   std::signal(SIGINT, OnInterrupt);
   const campaign::CampaignRunResult result =
-      campaign::RunCampaign(config, run, shipped.knowledge, &shipped.models);
+      campaign::RunCampaign(config, run, shipped.knowledge, &models);
   std::signal(SIGINT, SIG_DFL);
   printer.Finish();
   const nlohmann::json summary =
       campaign::FinishCampaign(config,
                                {options.out, data_dir.string(), run.jobs,
                                 !options.no_pictures && !result.interrupted, result.total},
-                               shipped.knowledge, &shipped.models);
+                               shipped.knowledge, &models);
   PrintEnd(summary, options.out);
   if (result.interrupted) {
     std::cerr << "campaign: interrupted after " << result.written << " new records; continue with "
@@ -178,8 +182,12 @@ void AddCampaignCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   command->add_option("--seed", options->flags.seed, "Campaign seed (overrides the config)")
       ->transform(IntegerIn(0, kMaxSeed));
   command->add_option("--policy", options->flags.policies,
-                      "Policies, comma-separated: none,retry,replan,fra,moa,mend (overrides the "
-                      "config)");
+                      "Policies, comma-separated: none,retry,replan,fra,moa,mend,moa-bayes,"
+                      "mend-bayes,oracle (overrides the config)");
+  command->add_option("--outcome-model", options->flags.outcome_model,
+                      "An outcome-model file (e.g. written by `mend learn`) whose models replace "
+                      "the shipped ones of their actions (overrides the config's "
+                      "campaign.outcome_model)");
   AddJobsOption(command, &options->jobs, "each with its own world and GL context",
                 "the config's jobs, or the hardware threads when it says 0");
   command->add_option("--shard", options->shard, "Run only trials k with k % N == I (I/N)");

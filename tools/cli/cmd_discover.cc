@@ -154,7 +154,10 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   const std::filesystem::path dir = OutputDirOrThrow(options.out);
   run.jobs = campaign::ClampJobs(options.jobs, options.trials);
   run.data_dir = data_dir.string();
-  if (options.policy == "mend") run.chain = models;
+  if (options.policy == "mend" || options.policy == "mend-bayes") run.chain = models;
+  if (options.policy == "moa-bayes" || options.policy == "mend-bayes") {
+    run.bayes = recovery::BayesOptions{};
+  }
   const auto started = std::chrono::steady_clock::now();
   run.progress = [&](int done, int total) {
     if (done % kProgressEvery != 0 && done != total) return;
@@ -229,8 +232,10 @@ void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
       ->add_option("--policy", options->policy,
                    "moa: run multiple outcome analysis directly on each failure; mend: also "
                    "run MEND's whole chain (FRA, DECIDER, then MOA) from the same state and "
-                   "report its accuracy (chain_accuracy)")
-      ->check(CLI::IsMember({"moa", "mend"}))
+                   "report its accuracy (chain_accuracy); moa-bayes and mend-bayes: the same "
+                   "with the probabilistic MOA (a posterior from the model's READINGS and "
+                   "FREQUENCIES, an anomaly below its ANOMALY-THRESHOLD)")
+      ->check(CLI::IsMember({"moa", "mend", "moa-bayes", "mend-bayes"}))
       ->capture_default_str();
   command->add_option("--outcome-model", options->outcome_model,
                       "An outcome-model file (e.g. written by `mend learn`) whose model of the "

@@ -14,6 +14,7 @@
 #include "tools/campaign/discovery/outcome_discovery_tables.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/data_dir.h"
+#include "tools/campaign/learning/anomaly_calibration.h"
 #include "tools/campaign/learning/outcome_learning.h"
 #include "tools/campaign/runner/indexed_runner.h"
 #include "tools/campaign/trial/policy_run.h"
@@ -100,6 +101,7 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
   std::cout << "mend learn: " << kAction << " (" << model->name << "), seeds " << SeedList(seeds)
             << ", " << options.trials << " trials each" << std::endl;
   std::vector<campaign::DiscoveryTables> runs;
+  std::vector<std::vector<campaign::TestValue>> catalogued;  // for the anomaly threshold
   for (const uint64_t seed : seeds) {
     flags.seed = seed;
     campaign::DiscoveryOptions run;
@@ -118,8 +120,18 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
     const campaign::DiscoveryCampaign campaign =
         campaign::RunDiscovery(run, shipped.knowledge, *model);
     runs.push_back(campaign::TabulateDiscovery(campaign.records, *model));
+    for (const campaign::DiscoveryRecord& record : campaign.records) {
+      const campaign::DiscoveryObservation& seen = record.observation;
+      if (record.kind == "action-failed" && seen.labelled &&
+          model->OutcomeIndex(seen.label.outcome) >= 0) {
+        catalogued.push_back(seen.tests);
+      }
+    }
   }
-  const campaign::LearnedModel learned = campaign::LearnOutcomeModel(*model, runs);
+  campaign::LearnedModel learned = campaign::LearnOutcomeModel(*model, runs);
+  const campaign::AnomalyCalibration calibration =
+      campaign::CalibrateAnomalyThreshold(learned.model, catalogued);
+  learned.model.anomaly_threshold = calibration.threshold;
 
   std::string counts;
   for (std::size_t o = 0; o < learned.model.outcomes.size(); ++o) {
@@ -136,8 +148,11 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
       "Each entry from the Jeffreys Beta posterior of its test reading true in its outcome: 1",
       "when the 95% credible interval's lower bound is at least 0.9, -1 when its upper bound is",
       "at most 0.1, else 0. Costs, ACQUIRE-WHEN rules and recoveries are the shipped model's.",
+      "READINGS, FREQUENCIES and ANOMALY-THRESHOLD are for the probabilistic MOA (policies",
+      "moa-bayes and mend-bayes); the thesis's MOA reads only the entries.",
   };
-  const std::string text = campaign::LearnedModelText(learned, header);
+  const std::string text =
+      campaign::LearnedModelText(learned, header, campaign::CalibrationNotes(calibration));
   // what is written must load as the shipped model does (`mend check` accepts it)
   const auto loaded = recovery::LoadOutcomeModelTexts({{options.out, text}}, shipped.knowledge);
   if (!loaded.ok()) {
@@ -159,7 +174,9 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
   std::cout << "the learned matrix "
             << (minimum.sufficient ? "separates every pair of outcomes" : "leaves unseparated:");
   for (const auto& [a, b] : minimum.unseparated) std::cout << " " << a << "/" << b;
-  std::cout << "\nwrote " << options.out << " (check it: mend tests-min " << options.out << ")\n";
+  std::cout << "\n";
+  for (const std::string& line : campaign::CalibrationNotes(calibration)) std::cout << line << "\n";
+  std::cout << "wrote " << options.out << " (check it: mend tests-min " << options.out << ")\n";
   return kExitOk;
 }
 
@@ -175,8 +192,11 @@ void AddLearnCommand(CLI::App* app, const GlobalOptions* global, int* exit_code)
       "posterior (1 when the 95% interval's lower bound is at least 0.9, -1 when its upper bound "
       "is at most 0.1, else 0). Writes FILE.kb in the format of "
       "core/knowledge/outcomes/move_hand_to_grasp.kb, each row with its counts, costs, "
-      "ACQUIRE-WHEN rules and recoveries kept from the shipped model; prints the entries that "
-      "differ from it. Deterministic for the seeds and trials, whatever --jobs. Progress on "
+      "ACQUIRE-WHEN rules and recoveries kept from the shipped model, and for the probabilistic "
+      "MOA (policies moa-bayes, mend-bayes) the counts as READINGS and FREQUENCIES and an "
+      "ANOMALY-THRESHOLD calibrated on the catalogued training failures (split conformal, at "
+      "most 5% of them below it); prints the entries that differ from it. Deterministic for the "
+      "seeds and trials, whatever --jobs. Progress on "
       "stderr. Exits 0 when written, 2 on bad input.");
   command->add_option("--config", options->config,
                       "The worlds' distributions (a campaign config; default "

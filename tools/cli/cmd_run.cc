@@ -34,7 +34,8 @@ struct RunOptions {
   std::string video;
   std::string policy = "fra";
   int budget = 3;
-  std::string config;  // a campaign config: run its trial `trial` (a replay)
+  std::string config;         // a campaign config: run its trial `trial` (a replay)
+  std::string outcome_model;  // --outcome-model FILE
   int trial = -1;
 };
 
@@ -84,6 +85,7 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
   CampaignFlags flags;
   flags.config = options.config;
   if (options.seed_given) flags.seed = options.seed;
+  flags.outcome_model = options.outcome_model;
   const campaign::CampaignConfig config = LoadCampaign(data_dir, flags);
   if (options.trial >= config.trials) {
     throw campaign::UsageError("--trial " + std::to_string(options.trial) + ": the campaign has " +
@@ -93,10 +95,13 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
   CheckCampaignPolicy(options.policy);
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
+  const recovery::OutcomeModels models = CampaignOutcomeModels(
+      shipped, config,
+      options.outcome_model.empty() ? "campaign.outcome_model" : "--outcome-model");
   Watchers watch(options);
   const campaign::CampaignTrial trial =
       campaign::RunCampaignTrial(config, options.trial, options.policy, data_dir.string(),
-                                 shipped.knowledge, &shipped.models, watch.observers, watch.hook);
+                                 shipped.knowledge, &models, watch.observers, watch.hook);
   if (watch.video) watch.video->Finish();
   if (trial.run) std::cout << FormatPolicyRun(*trial.run);
   const std::string line = trial.record.dump() + "\n";
@@ -138,9 +143,13 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   Watchers watch(options);
   // the outcome models are checked against --kb, so only policies that use them load them
   std::optional<recovery::OutcomeModels> models;
-  if (policy == recovery::Policy::kMoa || policy == recovery::Policy::kMend) {
+  if (recovery::UsesOutcomeModels(policy)) {
     models = campaign::LoadOutcomeModels(data_dir.string(), *knowledge);
     if (!models) return kExitBadInput;
+    if (!options.outcome_model.empty()) {
+      models =
+          WithOutcomeModelFile(*models, options.outcome_model, "", *knowledge, "--outcome-model");
+    }
   }
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
@@ -181,7 +190,9 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
       "holds (the baselines of thesis 1.3, no failure analysis); fra "
       "(the default) runs failure reason analysis and the PLAN-PATCHER; moa runs multiple "
       "outcome analysis (core/knowledge/outcomes/*.kb) and the identified outcome's recovery; "
-      "mend runs FRA and lets DECIDER send COMPLEX reasons to MOA (thesis 5.5).\n"
+      "mend runs FRA and lets DECIDER send COMPLEX reasons to MOA (thesis 5.5); moa-bayes and "
+      "mend-bayes are moa and mend with the probabilistic MOA (issue 21: a posterior from a "
+      "learned model's READINGS, an anomaly below its ANOMALY-THRESHOLD).\n"
       "Exit codes: 0 task achieved, 3 aborted / human aid needed, 2 bad input, 1 internal.");
   command->add_option("--plan", options->plan, "Plan (or action) to run, e.g. PICKUP");
   command->add_option("--config", options->config,
@@ -211,9 +222,13 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
   command
       ->add_option(
           "--policy", options->policy,
-          "Recovery policy: none, retry, replan, fra, moa or mend; with --config also oracle, "
-          "the upper bound told the truth (scoring only)")
+          "Recovery policy: none, retry, replan, fra, moa, mend, moa-bayes or mend-bayes; with "
+          "--config also oracle, the upper bound told the truth (scoring only)")
       ->capture_default_str();
+  command->add_option("--outcome-model", options->outcome_model,
+                      "An outcome-model file (e.g. written by `mend learn`) whose models replace "
+                      "the shipped ones of their actions (with --config: instead of the "
+                      "config's campaign.outcome_model)");
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
       ->transform(IntegerIn(0, 100))
       ->capture_default_str();

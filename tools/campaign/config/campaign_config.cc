@@ -100,7 +100,7 @@ void ReadPolicies(ConfigReader& r, const toml::table& t, CampaignConfig* c) {
 void ReadCampaign(ConfigReader& r, const toml::table& t, CampaignConfig* c) {
   r.CheckKeys(t, "campaign",
               {"name", "trials", "seed", "policies", "budget", "retry_limit", "jobs",
-               "trial_sim_limit_s", "trial_wall_limit_s"},
+               "trial_sim_limit_s", "trial_wall_limit_s", "outcome_model"},
               "[campaign]");
   Set(r.String(t, "campaign", "name"), &c->name);
   Set(r.Integer(t, "campaign", "trials", 1, kMaxTrials), &c->trials);
@@ -112,6 +112,20 @@ void ReadCampaign(ConfigReader& r, const toml::table& t, CampaignConfig* c) {
   const ValueRange limit{0, 1e7, /*open_lo=*/true, "a time limit", "s"};
   Set(r.Number(t, "campaign", "trial_sim_limit_s", limit), &c->trial_sim_limit_s);
   Set(r.Number(t, "campaign", "trial_wall_limit_s", limit), &c->trial_wall_limit_s);
+  if (const std::optional<std::string> file = r.String(t, "campaign", "outcome_model")) {
+    if (file->empty()) {
+      r.Error(LineOf(*t.get("outcome_model")), "campaign.outcome_model",
+              "must not be empty (leave it out for the shipped outcome models)");
+    } else {
+      // absolute, so that the canonical config in a campaign folder names the same file
+      const std::filesystem::path given(*file);
+      std::error_code error;
+      const std::filesystem::path full = std::filesystem::absolute(
+          given.is_absolute() ? given : std::filesystem::path(c->path).parent_path() / given,
+          error);
+      c->outcome_model = (error ? given : full).lexically_normal().string();
+    }
+  }
 }
 
 // A string that must not be empty.

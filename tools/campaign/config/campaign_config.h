@@ -74,6 +74,10 @@ struct CampaignConfig {
   // depends on the machine.
   double trial_sim_limit_s = 600;
   double trial_wall_limit_s = 1800;
+  // An outcome-model file (e.g. written by `mend learn`) whose models replace the shipped
+  // ones of their actions; written relative to the config file's folder, held absolute; empty:
+  // the shipped models.
+  std::string outcome_model;
 
   // [task]
   std::string plan = "PICKUP";  // PICKUP or COLLECT

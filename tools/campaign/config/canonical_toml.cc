@@ -136,7 +136,9 @@ std::string CanonicalToml(const CampaignConfig& c) {
       << "retry_limit = " << c.retry_limit << "\n"
       << "jobs = " << c.jobs << "\n"
       << "trial_sim_limit_s = " << Float(c.trial_sim_limit_s) << "\n"
-      << "trial_wall_limit_s = " << Float(c.trial_wall_limit_s) << "\n\n[task]\n"
+      << "trial_wall_limit_s = " << Float(c.trial_wall_limit_s) << "\n";
+  if (!c.outcome_model.empty()) out << "outcome_model = " << Quote(c.outcome_model) << "\n";
+  out << "\n[task]\n"
       << "plan = " << Quote(c.plan) << "\n"
       << "rock = " << Quote(c.rock) << "\n"
       << "station = " << Quote(c.station) << "\n"

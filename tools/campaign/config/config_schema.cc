@@ -81,8 +81,8 @@ const std::vector<std::string>& PotChannelNames() {
 }
 
 const std::vector<std::string>& PolicyNames() {
-  static const std::vector<std::string> names = {"none", "retry", "replan", "fra",
-                                                 "moa",  "mend",  "oracle"};
+  static const std::vector<std::string> names = {"none", "retry",     "replan",     "fra",   "moa",
+                                                 "mend", "moa-bayes", "mend-bayes", "oracle"};
   return names;
 }
 

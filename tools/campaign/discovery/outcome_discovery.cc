@@ -28,11 +28,12 @@ DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoveryS
                                   const std::string& data_dir, const core::Knowledge& knowledge,
                                   const recovery::OutcomeModel& model,
                                   const SnapshotWanted& snapshot_wanted,
-                                  const recovery::OutcomeModels* chain) {
+                                  const recovery::OutcomeModels* chain,
+                                  const std::optional<recovery::BayesOptions>& bayes) {
   DiscoveryRecord record;
   record.sample = sample;
   const sim::TrialConfig trial = TrialConfigFor(config, sample.world, data_dir);
-  DiscoveryHandler handler(model, "rock1", snapshot_wanted, chain);
+  DiscoveryHandler handler(model, "rock1", snapshot_wanted, chain, bayes);
   try {
     const sim::TrialResult result = sim::RunTrial(
         trial, knowledge, handler, {&handler}, {},
@@ -112,7 +113,7 @@ DiscoveryCampaign RunDiscovery(const DiscoveryOptions& options, const core::Know
     }
     DiscoveryRecord record =
         RunDiscoveryTrial(options.config, SampleDiscoveryTrial(options.config, i), options.data_dir,
-                          knowledge, model, wanted, options.chain);
+                          knowledge, model, wanted, options.chain, options.bayes);
     if (record.observation.snapshot) {
       store.Offer(UncataloguedKind(record.observation.label.description), i,
                   std::move(*record.observation.snapshot));

@@ -15,10 +15,12 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/knowledge_loader.h"
+#include "recovery/bayes_outcome_analysis.h"
 #include "recovery/outcome_model.h"
 #include "sim/episodes/trial.h"
 #include "tools/campaign/config/campaign_config.h"
@@ -59,7 +61,8 @@ DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoveryS
                                   const std::string& data_dir, const core::Knowledge& knowledge,
                                   const recovery::OutcomeModel& model,
                                   const SnapshotWanted& snapshot_wanted = {},
-                                  const recovery::OutcomeModels* chain = nullptr);
+                                  const recovery::OutcomeModels* chain = nullptr,
+                                  const std::optional<recovery::BayesOptions>& bayes = {});
 
 struct DiscoveryOptions {
   CampaignConfig config;  // the worlds (its trials and seed: the run's)
@@ -68,6 +71,8 @@ struct DiscoveryOptions {
   bool snapshots = true;  // render one overview image per kind of uncatalogued state
   // With models: also run MEND's whole chain (FRA, DECIDER, MOA) on each failure (policy mend)
   const recovery::OutcomeModels* chain = nullptr;
+  // Set: MOA (alone and in the chain) is the probabilistic one (policies moa-bayes, mend-bayes)
+  std::optional<recovery::BayesOptions> bayes;
   // Called after each trial, serialised, with the number done (progress reports).
   std::function<void(int done, int total)> progress;
 };

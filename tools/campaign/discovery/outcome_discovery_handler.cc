@@ -101,11 +101,13 @@ MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis) {
 
 DiscoveryHandler::DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
                                    SnapshotWanted snapshot_wanted,
-                                   const recovery::OutcomeModels* chain)
+                                   const recovery::OutcomeModels* chain,
+                                   std::optional<recovery::BayesOptions> bayes)
     : model_(model),
       rock_body_(std::move(rock_body)),
       snapshot_wanted_(std::move(snapshot_wanted)),
-      chain_(chain) {}
+      chain_(chain),
+      bayes_(std::move(bayes)) {}
 
 void DiscoveryHandler::SetWorld(sim::World* world, sim::ErrorSources* errors) {
   world_ = world;
@@ -223,12 +225,13 @@ core::RecoveryDecision DiscoveryHandler::Recover(core::RecoveryContext& context)
   const core::MoaInput input{node->call, context.replies, failure_hand, context.failure};
   observation_.tests = ReadEveryTest(context, input, *routines, physics, belief);
   // then MEND's own analysis, from the same state
-  observation_.moa = MoaValueOf(recovery::RunOutcomeAnalysis(model_, context));
+  observation_.moa = MoaValueOf(recovery::RunOutcomeAnalysis(model_, context, {}, bayes_));
   if (chain_ != nullptr) {
     // the chain from the same state, and the trial goes on under its decision
     physics.Restore();
     context.world = belief;
-    mend_ = std::make_unique<recovery::MendRecoveryHandler>(*chain_);
+    mend_ =
+        std::make_unique<recovery::MendRecoveryHandler>(*chain_, recovery::FraOptions{}, bayes_);
     core::RecoveryDecision decision;
     observation_.chain = RunChain(*mend_, context, &decision);
     return decision;

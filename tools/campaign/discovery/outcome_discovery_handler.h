@@ -14,6 +14,7 @@
 
 #include "core/exec/recovery_handler.h"
 #include "core/exec/trace_event.h"
+#include "recovery/bayes_outcome_analysis.h"
 #include "recovery/mend_recovery_handler.h"
 #include "recovery/moa_recovery_handler.h"
 #include "recovery/multiple_outcome_analysis.h"
@@ -149,10 +150,11 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
  public:
   // `model` must outlive the handler; `rock_body` is the MJCF body of the action's object.
   // With `chain` (which must outlive the handler), MEND's whole chain also runs from the
-  // failure state, after the direct MOA.
+  // failure state, after the direct MOA. With `bayes`, both use the probabilistic MOA.
   DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
                    SnapshotWanted snapshot_wanted = {},
-                   const recovery::OutcomeModels* chain = nullptr);
+                   const recovery::OutcomeModels* chain = nullptr,
+                   std::optional<recovery::BayesOptions> bayes = std::nullopt);
 
   // RunTrial's world_ready.
   void SetWorld(sim::World* world, sim::ErrorSources* errors);
@@ -174,6 +176,7 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
   std::string rock_body_;
   SnapshotWanted snapshot_wanted_;
   const recovery::OutcomeModels* chain_;
+  std::optional<recovery::BayesOptions> bayes_;
   std::unique_ptr<recovery::MendRecoveryHandler> mend_;  // the chain, once it ran
   sim::World* world_ = nullptr;
   sim::ErrorSources* errors_ = nullptr;

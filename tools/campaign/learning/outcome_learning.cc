@@ -72,7 +72,13 @@ LearnedModel LearnOutcomeModel(const recovery::OutcomeModel& model,
       cell.shipped = model.tests[t].entries[o];
       learned.model.tests[t].entries[o] = cell.entry;
     }
+    learned.model.tests[t].readings.clear();
+    for (std::size_t o = 0; o < outcomes; ++o) {
+      learned.model.tests[t].readings.push_back({pooled[t][o].true_count, pooled[t][o].n});
+    }
   }
+  learned.model.frequencies = learned.outcome_counts;
+  learned.model.anomaly_threshold.reset();
   return learned;
 }
 
@@ -91,9 +97,16 @@ std::vector<std::string> LearnedDiff(const LearnedModel& learned) {
   return lines;
 }
 
-std::string LearnedModelText(const LearnedModel& learned, const std::vector<std::string>& header) {
+std::string LearnedModelText(const LearnedModel& learned, const std::vector<std::string>& header,
+                             const std::vector<std::string>& threshold_notes) {
   recovery::OutcomeModelNotes notes;
   notes.header = header;
+  notes.frequencies = {
+      "How many of the training failures each outcome was (the probabilistic "
+      "MOA's prior);",
+      "each READINGS row: its test read true in k of the n failures of each "
+      "outcome."};
+  notes.anomaly_threshold = threshold_notes;
   const recovery::OutcomeModel& model = learned.model;
   for (std::size_t t = 0; t < model.tests.size(); ++t) {
     std::vector<std::string> lines = {model.tests[t].name + ":"};

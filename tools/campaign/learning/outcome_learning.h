@@ -3,7 +3,7 @@
 // outcome) cell, a Jeffreys Beta posterior of the probability that the test reads true, and
 // the thesis's 1 / -1 / 0 entry derived from its credible interval, not from the point
 // estimate. The outcomes, tests, costs, ACQUIRE-WHEN rules and recoveries are the shipped
-// model's.
+// model's; the counts go into the model too (READINGS, FREQUENCIES), for the probabilistic MOA.
 #ifndef MEND_TOOLS_CAMPAIGN_LEARNING_OUTCOME_LEARNING_H_
 #define MEND_TOOLS_CAMPAIGN_LEARNING_OUTCOME_LEARNING_H_
 
@@ -36,7 +36,8 @@ struct LearnedCell {
 };
 
 struct LearnedModel {
-  recovery::OutcomeModel model;                 // the shipped model with the learned entries
+  // the shipped model with the learned entries, READINGS and FREQUENCIES (no threshold)
+  recovery::OutcomeModel model;
   std::vector<std::vector<LearnedCell>> cells;  // [test][outcome], the model's order
   std::vector<int> outcome_counts;              // labelled failures per outcome, pooled
   int failures = 0;                             // failures of the action, uncatalogued included
@@ -53,8 +54,10 @@ LearnedModel LearnOutcomeModel(const recovery::OutcomeModel& model,
 std::vector<std::string> LearnedDiff(const LearnedModel& learned);
 
 // The learned model as an outcome-model file (recovery/outcome_model_writer.h), `header`
-// lines first; above each test's row, its counts per outcome and what the shipped row was.
-std::string LearnedModelText(const LearnedModel& learned, const std::vector<std::string>& header);
+// lines first; above each test's row, its counts per outcome and what the shipped row was;
+// `threshold_notes` above the ANOMALY-THRESHOLD, when the model has one.
+std::string LearnedModelText(const LearnedModel& learned, const std::vector<std::string>& header,
+                             const std::vector<std::string>& threshold_notes = {});
 
 }  // namespace mend::campaign
 

@@ -99,7 +99,12 @@ nlohmann::json Provenance(const fs::path& data_dir, const std::string& scene) {
 nlohmann::json CampaignProvenance(const CampaignConfig& config, const std::string& data_dir) {
   std::string scene = config.scene;
   if (!scene.empty() && scene.front() != '/') scene = data_dir + "/" + scene;
-  return Provenance(data_dir, scene);
+  nlohmann::json provenance = Provenance(data_dir, scene);
+  if (!config.outcome_model.empty()) {
+    const fs::path file(config.outcome_model);
+    provenance["outcome_model_file"] = HashFiles({file}, file.parent_path());
+  }
+  return provenance;
 }
 
 nlohmann::json ReadProvenance(const std::string& dir) {

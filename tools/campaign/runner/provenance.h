@@ -30,7 +30,8 @@ std::string HashFiles(const std::vector<std::filesystem::path>& roots,
 // "scene": hash of mjcf/ and of `scene` (the scene file a campaign names; empty: none)}.
 nlohmann::json Provenance(const std::filesystem::path& data_dir, const std::string& scene = "");
 
-// The provenance of a campaign of `config` run with the data under `data_dir`.
+// The provenance of a campaign of `config` run with the data under `data_dir`; with a
+// campaign.outcome_model, also "outcome_model_file": the hash of that file (and its name).
 nlohmann::json CampaignProvenance(const CampaignConfig& config, const std::string& data_dir);
 
 // dir/provenance.json as written by a campaign; null when the file is missing or unreadable,

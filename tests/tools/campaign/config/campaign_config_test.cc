@@ -229,7 +229,8 @@ TEST(CampaignConfigErrorTest, BadPoliciesAndTask) {
                           "integer",
                           "t.toml:2: error: campaign.policies[3]: policy 'none' is listed twice",
                           "t.toml:2: error: campaign.policies[4]: unknown policy 'perfect'; "
-                          "expected one of none, retry, replan, fra, moa, mend, oracle"));
+                          "expected one of none, retry, replan, fra, moa, mend, moa-bayes, "
+                          "mend-bayes, oracle"));
   EXPECT_THAT(Errors("[campaign]\npolicies = []\n"),
               ElementsAre("t.toml:2: error: campaign.policies: needs at least one policy"));
   EXPECT_THAT(Errors("[task]\nplan = \"PIKCUP\"\nrock = \"\"\n"),
@@ -239,6 +240,26 @@ TEST(CampaignConfigErrorTest, BadPoliciesAndTask) {
   EXPECT_THAT(Errors("[task]\nplan = \"FETCH\"\n"),
               ElementsAre("t.toml:2: error: task.plan: unknown plan 'FETCH'; expected one of "
                           "PICKUP, COLLECT"));
+}
+
+TEST(CampaignConfigTest, AnOutcomeModelFileIsHeldAbsoluteFromTheConfigsFolder) {
+  std::vector<ConfigError> errors;
+  const auto config = ParseCampaignConfig("[campaign]\noutcome_model = \"../models/learned.kb\"\n",
+                                          "/data/configs/c.toml", &errors);
+  ASSERT_TRUE(config.has_value());
+  EXPECT_EQ(config->outcome_model, "/data/models/learned.kb");
+  // the canonical form names it, and reading that back anywhere gives the same file
+  const std::string canonical = CanonicalToml(*config);
+  EXPECT_THAT(canonical, HasSubstr("outcome_model = \"/data/models/learned.kb\"\n"));
+  const auto again = ParseCampaignConfig(canonical, "/elsewhere/config.toml", &errors);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->outcome_model, "/data/models/learned.kb");
+  // without the key: the shipped models, and the canonical form has no such line
+  EXPECT_EQ(Parse("").outcome_model, "");
+  EXPECT_THAT(CanonicalToml(Parse("")), Not(HasSubstr("outcome_model")));
+  EXPECT_THAT(Errors("[campaign]\noutcome_model = \"\"\n"),
+              ElementsAre("t.toml:2: error: campaign.outcome_model: must not be empty (leave it "
+                          "out for the shipped outcome models)"));
 }
 
 TEST(CampaignConfigErrorTest, GroupsAndNames) {

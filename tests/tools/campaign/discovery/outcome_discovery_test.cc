@@ -243,8 +243,8 @@ TEST(DiscoveryTablesTest, TabulatesFrequenciesMatricesContradictionsAndAccuracy)
   model.name = "TOY";
   model.action = "MOVE-HAND-TO-GRASP";
   model.outcomes = {"X", "Y"};
-  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}},
-                 {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}}};
+  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}, {}},
+                 {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}, {}}};
   model.recoveries = {{"X", {}, {}}, {"Y", {{"SEARCH-LEFT", {"rock"}, {}}}, {}}};
   std::vector<campaign::DiscoveryRecord> records;
   for (int i = 0; i < 20; ++i) records.push_back(Synthetic(i, "X", true, i < 10, "X"));
@@ -291,8 +291,8 @@ TEST(DiscoveryTablesTest, AllFailuresAnomalyRecallAndChainCountUncataloguedState
   model.name = "TOY";
   model.action = "MOVE-HAND-TO-GRASP";
   model.outcomes = {"X", "Y"};
-  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}},
-                 {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}}};
+  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}, {}},
+                 {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}, {}}};
   std::vector<campaign::DiscoveryRecord> records;
   for (int i = 0; i < 8; ++i) records.push_back(Synthetic(i, "X", true, false, i < 7 ? "X" : "Y"));
   // four uncatalogued states: MOA calls one an anomaly, two X, one ambiguous
@@ -332,7 +332,7 @@ TEST(DiscoveryTablesTest, AnUncataloguedStateIsReportedByMoaOrByTheRecoveryThatF
   model.name = "TOY";
   model.action = "MOVE-HAND-TO-GRASP";
   model.outcomes = {"X", "Y"};
-  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}}};
+  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}, {}}};
   const campaign::MoaValue x{"identified", "X", {}, ""};
   std::vector<campaign::DiscoveryRecord> records;
   auto add = [&](const std::string& label, std::optional<campaign::MoaValue> chain_moa,
