@@ -88,7 +88,7 @@ class FromTheFailureHand : public ::testing::Test {
   HandFrame failure_;
   ActionTuning tuning_;
   const ActionCall call_{"MOVE-HAND-TO-GRASP", {"ROCK1"}, ""};
-  const std::vector<PrimitiveReply> replies_;
+  const std::vector<PrimitiveReply> replies_{};
   const NodeFailure failure{FailureSource::kCompletionMessage, Completion::kSaturation, "", ""};
 };
 
