@@ -39,7 +39,7 @@ int NextAcquire(const OutcomeModel& model, const OutcomeBelief& belief, const st
 int BestOutcome(const OutcomeModel& model, const OutcomeBelief& belief) {
   const std::vector<double> classes = belief.ClassPosterior();
   const std::vector<double> posterior = belief.Posterior();
-  const std::vector<int> class_of = RecoveryClasses(model);
+  const std::vector<int>& class_of = belief.classes();
   int best = -1;
   for (std::size_t o = 0; o < model.outcomes.size(); ++o) {
     const bool better =
@@ -54,8 +54,8 @@ int BestOutcome(const OutcomeModel& model, const OutcomeBelief& belief) {
 // recovery class, whose entries tell two outcomes of that class apart, not yet run; -1 when
 // none. Such a test cannot change the recovery, but the recovery may need what it measures
 // (5.2.3: PISV-BUMP-TEST finds which side the object is on, and where).
-int MeasurementForTheRecovery(const OutcomeModel& model, int best, const std::set<int>& run) {
-  const std::vector<int> class_of = RecoveryClasses(model);
+int MeasurementForTheRecovery(const OutcomeModel& model, const std::vector<int>& class_of, int best,
+                              const std::set<int>& run) {
   std::vector<int> members;
   for (std::size_t o = 0; o < model.outcomes.size(); ++o) {
     if (class_of[o] == class_of[best]) members.push_back(static_cast<int>(o));
@@ -111,7 +111,7 @@ OutcomeAnalysis AnalyseOutcomesBayes(const OutcomeModel& model, OutcomeTestReade
   // what the recovery of the likeliest class needs measured, once the class is settled
   std::string unmeasured;  // such a test that gave no reading
   for (int best = BestOutcome(model, belief); best >= 0 && unmeasured.empty();) {
-    const int measure = MeasurementForTheRecovery(model, best, run);
+    const int measure = MeasurementForTheRecovery(model, belief.classes(), best, run);
     if (measure < 0) break;
     record(measure, reader.Acquire(model.tests[measure].name));
     if (analysis.tests_run.back().reading.status != TestReading::Status::kRead) {
@@ -128,7 +128,7 @@ OutcomeAnalysis AnalyseOutcomesBayes(const OutcomeModel& model, OutcomeTestReade
   analysis.posterior = belief.Posterior();
   analysis.log_likelihood = belief.LogLikelihood();
   const std::vector<double> classes = belief.ClassPosterior();
-  const std::vector<int> class_of = RecoveryClasses(model);
+  const std::vector<int>& class_of = belief.classes();
   const int best = BestOutcome(model, belief);
   if (best < 0) {
     analysis.why = "the model has no outcomes";

@@ -39,6 +39,8 @@ class OutcomeBelief {
   // Takes the reading `value` of test `test` (an index into the model's tests).
   void Observe(int test, bool value);
 
+  // RecoveryClasses of the model.
+  const std::vector<int>& classes() const { return classes_; }
   // The posterior over the outcomes, summing to 1.
   std::vector<double> Posterior() const;
   // The posterior of each recovery class (RecoveryClasses' numbering).

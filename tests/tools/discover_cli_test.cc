@@ -2,37 +2,23 @@
 // binary.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/tools/cli_runner.h"
 
 namespace mend::tools {
 namespace {
 
+using testing::FreshTempDir;
 using ::testing::HasSubstr;
+using testing::ReadFile;
 using testing::RunMend;
 
-std::string TempDir() {
-  auto dir =
-      std::filesystem::temp_directory_path() / ("mend_discover_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
-  const std::string out = TempDir() + "/small";
+  const std::string out = FreshTempDir("discover") + "/small";
   // a snapshot of an earlier run into the same directory
   std::filesystem::create_directories(out + "/snapshots");
   std::ofstream(out + "/snapshots/stale.png") << "old";
@@ -42,7 +28,7 @@ TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
   EXPECT_FALSE(std::filesystem::exists(out + "/snapshots/stale.png"));
   EXPECT_THAT(result.output, HasSubstr("discover: 4/4 trials ("));
   EXPECT_THAT(result.output, HasSubstr("moa_accuracy: "));
-  const nlohmann::json json = nlohmann::json::parse(ReadText(out + "/discovery.json"));
+  const nlohmann::json json = nlohmann::json::parse(ReadFile(out + "/discovery.json"));
   for (const char* key : {"trials", "seed", "action", "model", "distributions", "frequencies",
                           "empirical_matrix", "derived_matrix", "contradictions", "uncatalogued",
                           "confusion", "moa_accuracy", "moa_cases", "min_tests", "records"}) {
@@ -70,7 +56,7 @@ TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
       EXPECT_TRUE(r.contains(key)) << key;
     }
   }
-  const std::string summary = ReadText(out + "/summary.md");
+  const std::string summary = ReadFile(out + "/summary.md");
   EXPECT_THAT(summary, HasSubstr("# Outcome discovery: MOVE-HAND-TO-GRASP"));
   EXPECT_THAT(summary, HasSubstr("discover --action move-hand-to-grasp --trials 4 --seed 5"));
   EXPECT_THAT(summary, HasSubstr("## Derived matrix next to the shipped one"));
@@ -79,7 +65,7 @@ TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
 }
 
 TEST(DiscoverCliTest, UnknownActionIsBadInputWithASuggestion) {
-  const std::string out = TempDir() + "/bad_action";
+  const std::string out = FreshTempDir("discover") + "/bad_action";
   auto result = RunMend("discover --action move-hand-to-grsp --trials 4 --out '" + out + "'");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_THAT(result.output, HasSubstr("--action move-hand-to-grsp: unknown action; did you mean "
@@ -88,26 +74,26 @@ TEST(DiscoverCliTest, UnknownActionIsBadInputWithASuggestion) {
 }
 
 TEST(DiscoverCliTest, TooFewTrialsIsBadInput) {
-  auto result =
-      RunMend("discover --action move-hand-to-grasp --trials 0 --out '" + TempDir() + "/zero'");
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 0 --out '" +
+                        FreshTempDir("discover") + "/zero'");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_THAT(result.output, HasSubstr("--trials: '0' is out of range 1..10000000"));
 }
 
 TEST(DiscoverCliTest, BadJobsIsBadInput) {
   auto result = RunMend("discover --action move-hand-to-grasp --trials 1 --jobs 0 --out '" +
-                        TempDir() + "/jobs'");
+                        FreshTempDir("discover") + "/jobs'");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_THAT(result.output, HasSubstr("--jobs: '0' is out of range 1..2147483647"));
 }
 
 TEST(DiscoverCliTest, OutputThatIsAFileIsBadInputAndLeftAlone) {
-  const std::string file = TempDir() + "/a_file";
+  const std::string file = FreshTempDir("discover") + "/a_file";
   std::ofstream(file) << "keep me\n";
   auto result = RunMend("discover --action move-hand-to-grasp --trials 1 --out '" + file + "'");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_THAT(result.output, HasSubstr("exists and is not a directory"));
-  EXPECT_EQ(ReadText(file), "keep me\n");
+  EXPECT_EQ(ReadFile(file), "keep me\n");
 }
 
 TEST(DiscoverCliTest, MissingOptionsAreBadInput) {
@@ -119,9 +105,9 @@ TEST(DiscoverCliTest, MissingOptionsAreBadInput) {
 // --outcome-model: a model file replaces the shipped model of the action; a file with an
 // error, or without a model of the action, is bad input that names the file and the line.
 TEST(DiscoverCliTest, AnOutcomeModelFileReplacesTheShippedModel) {
-  const std::string dir = TempDir();
+  const std::string dir = FreshTempDir("discover");
   std::string model =
-      ReadText(std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/move_hand_to_grasp.kb");
+      ReadFile(std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/move_hand_to_grasp.kb");
   const std::string row = "(ACQUIRE VISION 10            0   0   0  -1  -1   1)";
   ASSERT_NE(model.find(row), std::string::npos);
   std::ofstream(dir + "/vision.kb")
@@ -131,10 +117,10 @@ TEST(DiscoverCliTest, AnOutcomeModelFileReplacesTheShippedModel) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("(MHTG-OUTCOMES of " + dir + "/vision.kb)"));
   // the model the run scored is the file's: VISION's OUTSIDE-GRASP entry 0 (the shipped 1)
-  const nlohmann::json json = nlohmann::json::parse(ReadText(dir + "/given/discovery.json"));
+  const nlohmann::json json = nlohmann::json::parse(ReadFile(dir + "/given/discovery.json"));
   EXPECT_EQ(json["shipped_matrix"]["VISION"]["OUTSIDE-GRASP"], 0);
   EXPECT_EQ(json["shipped_matrix"]["TOUCH-TEST"]["OUTSIDE-GRASP"], -1);
-  EXPECT_THAT(ReadText(dir + "/given/summary.md"), HasSubstr("--outcome-model"));
+  EXPECT_THAT(ReadFile(dir + "/given/summary.md"), HasSubstr("--outcome-model"));
 
   std::ofstream(dir + "/broken.kb") << "(OUTCOME-MODEL M\n  (ACTION MOVE-HAND-TO-GRASP (rock))\n"
                                        "  (OUTCOMES A B)\n  (FEEDBACK T 1))\n";
@@ -146,7 +132,7 @@ TEST(DiscoverCliTest, AnOutcomeModelFileReplacesTheShippedModel) {
                                        "/broken.kb: the outcome model "
                                        "has errors"));
   std::ofstream(dir + "/other.kb")
-      << ReadText(std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/grasp_slide_out.kb");
+      << ReadFile(std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/grasp_slide_out.kb");
   result = RunMend("discover --action move-hand-to-grasp --trials 2 --out '" + dir +
                    "/o' --outcome-model '" + dir + "/other.kb'");
   EXPECT_EQ(result.exit_code, 2) << result.output;

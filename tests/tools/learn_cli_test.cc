@@ -3,36 +3,23 @@
 // any --jobs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "tests/tools/cli_runner.h"
 
 namespace mend::tools {
 namespace {
 
+using testing::FreshTempDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
+using testing::ReadFile;
 using testing::RunMend;
 
-std::string TempDir() {
-  auto dir = std::filesystem::temp_directory_path() / ("mend_learn_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(LearnCliTest, BadSeedsAndOutputsAreRefusedBeforeAnyTrial) {
-  const std::string dir = TempDir();
+  const std::string dir = FreshTempDir("learn");
   auto r = RunMend("learn --seeds 9-3 --out '" + dir + "/m.kb'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("--seeds 9-3: the range 9-3 runs backwards"));
@@ -50,15 +37,15 @@ TEST(LearnCliTest, BadSeedsAndOutputsAreRefusedBeforeAnyTrial) {
 }
 
 TEST(LearnCliTest, ASmallRunWritesACheckedModelWithItsCountsForAnyJobs) {
-  const std::string dir = TempDir();
+  const std::string dir = FreshTempDir("learn");
   const std::string args = "learn --seeds 5,6 --trials 6 --out '" + dir;
   auto one = RunMend(args + "/one.kb' --jobs 1");
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_THAT(one.output, HasSubstr("entries that differ from the shipped model:"));
   auto many = RunMend(args + "/many.kb' --jobs 5");
   ASSERT_EQ(many.exit_code, 0) << many.output;
-  const std::string text = ReadText(dir + "/one.kb");
-  EXPECT_EQ(text, ReadText(dir + "/many.kb"));  // the file does not name --jobs or --out
+  const std::string text = ReadFile(dir + "/one.kb");
+  EXPECT_EQ(text, ReadFile(dir + "/many.kb"));  // the file does not name --jobs or --out
   EXPECT_THAT(text, HasSubstr("; Outcome discovery on seeds 5, 6 (6 trials each)"));
   EXPECT_THAT(text, HasSubstr("(OUTCOME-MODEL MHTG-OUTCOMES"));
   EXPECT_THAT(text, HasSubstr("true, 95% credible ["));

@@ -4,12 +4,10 @@
 // refuses a changed file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/tools/cli_runner.h"
 
@@ -17,30 +15,17 @@ namespace mend::tools {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::FreshTempDir;
 using ::testing::HasSubstr;
+using testing::ReadFile;
 using testing::RunMend;
 
 const std::string kSmoke = std::string(MEND_TEST_DATA_DIR) + "/bench/campaigns/smoke.toml";
 const std::string kShipped =
     std::string(MEND_TEST_DATA_DIR) + "/core/knowledge/outcomes/move_hand_to_grasp.kb";
 
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("mend_model_cli_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(OutcomeModelCliTest, ABrokenFileIsBadInputAtItsLineBeforeAnyTrial) {
-  const fs::path dir = TempDir("broken");
+  const fs::path dir = fs::path(FreshTempDir("model_cli_broken"));
   std::ofstream(dir / "broken.kb") << "(OUTCOME-MODEL M\n  (ACTION MOVE-HAND-TO-GRASP (rock))\n"
                                       "  (OUTCOMES A B)\n  (FEEDBACK T 1 -1)\n"
                                       "  (READINGS T 3/2 0/1)\n"
@@ -59,19 +44,19 @@ TEST(OutcomeModelCliTest, ABrokenFileIsBadInputAtItsLineBeforeAnyTrial) {
 }
 
 TEST(OutcomeModelCliTest, ACampaignNamesTheFileAndRefusesToResumeWithAChangedOne) {
-  const fs::path dir = TempDir("resume");
+  const fs::path dir = fs::path(FreshTempDir("model_cli_resume"));
   const fs::path model = dir / "model.kb";
-  std::ofstream(model) << Read(kShipped);
+  std::ofstream(model) << ReadFile(kShipped);
   const std::string run = "campaign --config " + kSmoke + " --trials 1 --policy none,mend-bayes " +
                           "--no-pictures --out " + (dir / "c").string() + " --outcome-model " +
                           model.string();
   testing::CliResult result = RunMend(run);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(Read(dir / "c" / "config.toml"),
+  EXPECT_THAT(ReadFile(dir / "c" / "config.toml"),
               HasSubstr("outcome_model = \"" + model.string() + "\"\n"));
-  const nlohmann::json provenance = nlohmann::json::parse(Read(dir / "c" / "provenance.json"));
+  const nlohmann::json provenance = nlohmann::json::parse(ReadFile(dir / "c" / "provenance.json"));
   ASSERT_TRUE(provenance.contains("outcome_model_file"));
-  EXPECT_THAT(Read(dir / "c" / "results.jsonl"), HasSubstr("\"policy\":\"mend-bayes\""));
+  EXPECT_THAT(ReadFile(dir / "c" / "results.jsonl"), HasSubstr("\"policy\":\"mend-bayes\""));
   // the same file resumes (nothing left to run); a changed one is another model
   result = RunMend(run + " --resume");
   EXPECT_EQ(result.exit_code, 0) << result.output;
@@ -82,11 +67,13 @@ TEST(OutcomeModelCliTest, ACampaignNamesTheFileAndRefusesToResumeWithAChangedOne
   EXPECT_THAT(result.output, HasSubstr("outcome_model_file"));
 }
 
-TEST(OutcomeModelCliTest, UnknownPolicySuggestsTheBayesOnes) {
+TEST(OutcomeModelCliTest, AnUnknownPolicyListsTheBayesOnesAmongTheKnown) {
   const testing::CliResult result =
       RunMend("run --config " + kSmoke + " --trial 0 --policy mend-bays");
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("mend-bayes"));
+  EXPECT_THAT(result.output, HasSubstr("--policy mend-bays: unknown policy; expected one of none, "
+                                       "retry, replan, fra, moa, mend, moa-bayes, mend-bayes, "
+                                       "oracle"));
 }
 
 }  // namespace
