@@ -42,6 +42,7 @@ add_library(mend_core
   actions/move_hand_to_grasp_perpendicular.cc
   actions/move_object_to.cc
   actions/open.cc
+  actions/outcome_probes.cc
   actions/outcome_tests.cc
   actions/primitive.cc
   actions/recovery_moves.cc

@@ -157,6 +157,7 @@ OutcomeAnalysis AnalyseOutcomesBayes(const OutcomeModel& model, OutcomeTestReade
   analysis.result = OutcomeAnalysis::Result::kIdentified;
   analysis.identified = model.outcomes[best];
   analysis.recovery = BoundRecovery(model, analysis.identified, args, failure_frame);
+  analysis.human_aid = RecoveryAsksForAid(model, analysis.identified);
   analysis.why = "outcome " + analysis.identified + " identified, posterior " +
                  Fixed(analysis.posterior[best], 3) + " (its recovery's " + Fixed(sure, 3) + ")" +
                  (sure < options.level ? ", the most probable when no test was left" : "");

@@ -65,6 +65,11 @@ PatchPlan OutcomePatch(const OutcomeAnalysis& analysis, const core::Knowledge& k
     plan.why = "MOA: " + analysis.why;
     return plan;
   }
+  if (analysis.human_aid) {
+    plan.why = "outcome " + analysis.identified +
+               " identified, whose recovery is HUMAN-AID: a state MEND knows it cannot recover";
+    return plan;
+  }
   plan.steps = analysis.recovery;
   if (!ExpandSteps(knowledge, &plan)) return plan;
   plan.ok = true;

@@ -61,11 +61,7 @@ class Elimination {
     std::set<std::string> recoveries;
     for (std::size_t o : remaining_) {
       const OutcomeRecovery* recovery = model_.RecoveryOf(model_.outcomes[o]);
-      std::string text;
-      if (recovery != nullptr) {
-        for (const core::Step& step : recovery->steps) text += step.name + Joined(step.args) + ";";
-      }
-      recoveries.insert(text);
+      recoveries.insert(recovery == nullptr ? "" : RecoveryKey(*recovery));
     }
     return recoveries.size() == 1;
   }
@@ -184,8 +180,14 @@ OutcomeAnalysis AnalyseOutcomes(const OutcomeModel& model, OutcomeTestReader& re
   analysis.result = OutcomeAnalysis::Result::kIdentified;
   analysis.identified = Joined(analysis.remaining, "|");
   analysis.recovery = BoundRecovery(model, analysis.remaining.front(), args, failure_frame);
+  analysis.human_aid = RecoveryAsksForAid(model, analysis.remaining.front());
   analysis.why = "outcome " + analysis.identified + " identified";
   return analysis;
+}
+
+bool RecoveryAsksForAid(const OutcomeModel& model, std::string_view outcome) {
+  const OutcomeRecovery* recovery = model.RecoveryOf(outcome);
+  return recovery != nullptr && recovery->human_aid;
 }
 
 std::vector<core::Step> BoundRecovery(const OutcomeModel& model, std::string_view outcome,

@@ -49,6 +49,7 @@ struct OutcomeAnalysis {
   std::vector<std::string> remaining;     // the candidates at the end
   std::string identified;                 // kIdentified: the outcome ("A|B" when several)
   std::vector<core::Step> recovery;       // kIdentified: its steps, arguments bound
+  bool human_aid = false;                 // kIdentified: its recovery is HUMAN-AID
   std::string why;                        // one sentence for reports
   // The probabilistic MOA (recovery/bayes_outcome_analysis.h): the posterior at the end, one
   // per outcome of the model, and the natural log of the readings' likelihood; else empty.
@@ -64,6 +65,9 @@ std::string_view OutcomeResultName(OutcomeAnalysis::Result result);
 std::vector<core::Step> BoundRecovery(const OutcomeModel& model, std::string_view outcome,
                                       const std::vector<std::string>& args,
                                       const std::string& failure_frame);
+
+// Whether the recovery of `outcome` is HUMAN-AID.
+bool RecoveryAsksForAid(const OutcomeModel& model, std::string_view outcome);
 
 // Runs the analysis of `model` with `reader`. The recovery's parameters are bound to `args`
 // (the failed call's arguments) and FAILURE-HAND to `failure_frame` (a frame name).

@@ -58,14 +58,7 @@ std::vector<int> RecoveryClasses(const OutcomeModel& model) {
   std::vector<int> classes;
   for (const std::string& outcome : model.outcomes) {
     std::string key = "?" + outcome;  // no recovery: a class of its own
-    if (const OutcomeRecovery* recovery = model.RecoveryOf(outcome)) {
-      key.clear();
-      for (const core::Step& step : recovery->steps) {
-        key += step.name + "(";
-        for (const std::string& arg : step.args) key += arg + " ";
-        key += ");";
-      }
-    }
+    if (const OutcomeRecovery* recovery = model.RecoveryOf(outcome)) key = RecoveryKey(*recovery);
     const auto [it, added] = numbers.try_emplace(key, static_cast<int>(numbers.size()));
     classes.push_back(it->second);
   }

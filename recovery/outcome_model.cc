@@ -23,6 +23,17 @@ int OutcomeModel::TestIndex(std::string_view test) const {
   return -1;
 }
 
+std::string RecoveryKey(const OutcomeRecovery& recovery) {
+  if (recovery.human_aid) return std::string(kHumanAidRecovery);
+  std::string key;
+  for (const core::Step& step : recovery.steps) {
+    key += step.name + "(";
+    for (const std::string& arg : step.args) key += arg + " ";
+    key += ");";
+  }
+  return key;
+}
+
 const OutcomeRecovery* OutcomeModel::RecoveryOf(std::string_view outcome) const {
   for (const OutcomeRecovery& recovery : recoveries) {
     if (recovery.outcome == outcome) return &recovery;

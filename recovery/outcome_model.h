@@ -56,11 +56,22 @@ struct AcquireRule {
 // The recovery for an outcome (Fig 5.7): steps spliced after the failed node. Step arguments
 // are the model's parameters or the keyword FAILURE-HAND (the hand frame at the failure,
 // registered in the world model by MOA). No steps (NULL-PLAN): nothing more, go on.
+// HUMAN-AID (ours, issue 21): a state the model names but MEND cannot recover from, an anomaly
+// it knows (e.g. the thesis's Fig 5.8, "the object is too large and hence not graspable"):
+// recovery planning ends and asks a person.
 struct OutcomeRecovery {
   std::string outcome;
   std::vector<core::Step> steps;
+  bool human_aid = false;  // HUMAN-AID: no steps, ask a person
   core::SourceLocation where;
 };
+
+// The recovery's steps (and HUMAN-AID) as text: two outcomes share a recovery when their keys
+// are equal. "" for NULL-PLAN.
+std::string RecoveryKey(const OutcomeRecovery& recovery);
+
+// The keyword of a recovery that asks for human aid.
+inline constexpr std::string_view kHumanAidRecovery = "HUMAN-AID";
 
 struct OutcomeModel {
   std::string name;                   // e.g. "MHTG-OUTCOMES"

@@ -337,6 +337,11 @@ class ModelReader {
         if (items.size() > 3) Error(name, "NULL-PLAN stands alone: it means no steps");
         continue;
       }
+      if (name.atom == kHumanAidRecovery) {
+        if (items.size() > 3) Error(name, "HUMAN-AID stands alone: it means ask a person");
+        recovery.human_aid = true;
+        continue;
+      }
       core::Step step{name.atom, {}, core::LocationOf(name, file_)};
       if (i + 1 < items.size() && items[i + 1].is_list()) {
         for (const SExpr& arg : items[++i].items) {

@@ -70,7 +70,11 @@ std::string OutcomeModelText(const OutcomeModel& model, const OutcomeModelNotes&
   }
   for (const OutcomeRecovery& recovery : model.recoveries) {
     std::string line = "(RECOVERY " + recovery.outcome;
-    if (recovery.steps.empty()) line += " " + std::string(core::kNullPlan);
+    if (recovery.human_aid) {
+      line += " " + std::string(kHumanAidRecovery);
+    } else if (recovery.steps.empty()) {
+      line += " " + std::string(core::kNullPlan);
+    }
     for (const core::Step& step : recovery.steps) {
       line += " " + step.name;
       if (!step.args.empty()) line += " " + Listed(step.args);

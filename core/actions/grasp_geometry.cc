@@ -73,4 +73,17 @@ HandFrame AtHeight(const HandFrame& from, double z) {
   return frame;
 }
 
+HandFrame AtPosition(HandFrame frame, const Vec3& position) {
+  frame.position = position;
+  return frame;
+}
+
+Vec3 HorizontalSliding(const HandFrame& hand) {
+  return HorizontalUnit(hand.sliding, {0, 1, 0});
+}
+
+Vec3 HorizontalPisv(const HandFrame& hand) {
+  return HorizontalUnit(Cross(hand.approach, hand.sliding), {1, 0, 0});
+}
+
 }  // namespace mend::core

@@ -46,6 +46,14 @@ HandFrame PlaceFrame(const StationDescriptor& station, const HandDescriptor& han
 // `from` with its position's z replaced by `z`.
 HandFrame AtHeight(const HandFrame& from, double z);
 
+// `frame` with its position replaced by `position`.
+HandFrame AtPosition(HandFrame frame, const Vec3& position);
+
+// The horizontal unit of `hand`'s sliding vector, and the one across it (PISV, approach x
+// sliding): the directions the MOA-ROUTINEs' probes move the hand in.
+Vec3 HorizontalSliding(const HandFrame& hand);
+Vec3 HorizontalPisv(const HandFrame& hand);
+
 }  // namespace mend::core
 
 #endif  // MEND_CORE_ACTIONS_GRASP_GEOMETRY_H_

@@ -6,6 +6,7 @@
 
 #include "core/actions/fra_tests.h"
 #include "core/actions/grasp_geometry.h"
+#include "core/actions/outcome_probes.h"
 
 namespace mend::core {
 namespace {
@@ -19,19 +20,6 @@ std::string Numbers(const char* format, double a, double b = 0, double c = 0) {
 
 Vec3 Palm(const HandFrame& hand, const ActionTuning& tuning) {
   return hand.position - tuning.palm_behind_grasp * hand.approach;
-}
-
-// The horizontal unit of the hand's sliding vector, and the one across it (PISV).
-Vec3 Sliding(const HandFrame& hand) {
-  return HorizontalUnit(hand.sliding, {0, 1, 0});
-}
-Vec3 Pisv(const HandFrame& hand) {
-  return HorizontalUnit(Cross(hand.approach, hand.sliding), {1, 0, 0});
-}
-
-HandFrame WithPosition(HandFrame frame, const Vec3& position) {
-  frame.position = position;
-  return frame;
 }
 
 // The ARM feedback of the failed move: the last ARM reply of the failed node.
@@ -50,7 +38,7 @@ TestReading BumpTest(int side, const MoaInput& input, const ObjectDescriptor& ob
   const HandDescriptor& hand = world.hand();
   const double travel = std::max(hand.frame.position[2], failure.position[2]) + tuning.bump_lift;
   const double shift = hand.finger_separation + tuning.pad_thickness;
-  Vec3 over = failure.position + (side * shift) * Sliding(failure);
+  Vec3 over = failure.position + (side * shift) * HorizontalSliding(failure);
   over[2] = travel;
   Vec3 up = hand.frame.position;
   up[2] = travel;
@@ -58,22 +46,22 @@ TestReading BumpTest(int side, const MoaInput& input, const ObjectDescriptor& ob
   // fingertips 5 mm above the support level: only something on the ground stops them higher
   down[2] = object.support_level + 0.005 - tuning.fingertip_beyond_grasp * failure.approach[2];
   const HandFrame frame = failure;
-  const PrimitiveReply lifted = gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, up)));
+  const PrimitiveReply lifted = gatherer.Acquire(Primitive::MoveTo(AtPosition(frame, up)));
   if (Saturated(lifted)) {
     return TestReading::NoReading("the hand could not be lifted: " + lifted.arm.detail);
   }
-  const PrimitiveReply moved = gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, over)));
+  const PrimitiveReply moved = gatherer.Acquire(Primitive::MoveTo(AtPosition(frame, over)));
   if (Saturated(moved)) {
     return TestReading::Read(
         true, "bumped into something while moving over, " +
                   Millimetres(Fingertips(moved.arm.hand, tuning)[2] - object.support_level) +
                   " above the support level");
   }
-  const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, down)));
+  const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(AtPosition(frame, down)));
   const double height = Fingertips(lowered.arm.hand, tuning)[2] - object.support_level;
   const bool bump = Saturated(lowered) && height > tuning.bump_above_ground;
   // up again, so no pad stays pressed against the object (the fingers must open afterwards)
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(frame, over)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(frame, over)));
   return TestReading::Read(bump, std::string(bump ? "bump" : "no bump") + ": the fingertips " +
                                      (Saturated(lowered) ? "stopped " : "came down to ") +
                                      Millimetres(height) + " above the support level, " +
@@ -90,39 +78,19 @@ TestReading CentreBumpTest(const MoaInput& input, const ObjectDescriptor& object
   const HandFrame& failure = input.failure_hand;
   Vec3 up = failure.position;
   up[2] = std::max(world.hand().frame.position[2], failure.position[2]) + tuning.bump_lift;
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(failure, up)));
   gatherer.Acquire(Primitive::Separate(tuning.closed_separation));
   Vec3 down = up;
   down[2] = object.support_level + 0.005 - tuning.fingertip_beyond_grasp * failure.approach[2];
-  const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, down)));
+  const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(AtPosition(failure, down)));
   const double height = Fingertips(lowered.arm.hand, tuning)[2] - object.support_level;
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(failure, up)));
   gatherer.Acquire(Primitive::Separate(world.hand().max_separation));
   const bool bump = Saturated(lowered) && height > tuning.bump_above_ground;
   return TestReading::Read(bump, std::string(bump ? "bump" : "no bump") +
                                      ": the closed fingertips " +
                                      (Saturated(lowered) ? "stopped " : "came down to ") +
                                      Millimetres(height) + " above the support level");
-}
-
-// TOUCH-TEST: lift the fingers off the ground, close (and squeeze), read, reopen.
-TestReading TouchTest(InformationGatherer& gatherer, const WorldModel& world,
-                      const ActionTuning& tuning) {
-  // pads pressed on the ground stall on its friction (outcome discovery: a third of IN-GRASP
-  // read false without the lift)
-  HandFrame lifted = world.hand().frame;
-  lifted.position[2] += tuning.touch_test_lift;
-  gatherer.Acquire(Primitive::MoveTo(lifted));
-  // closing until the first touch stops at the threshold's force, which a grazing contact can
-  // lose again (outcome discovery): close and squeeze, as GRASP does
-  const PrimitiveReply closed = gatherer.Acquire(Primitive::Grasp());
-  const bool touch =
-      TouchFelt(closed.arm, tuning) && closed.arm.finger_separation >= tuning.closed_separation;
-  gatherer.Acquire(Primitive::Separate(world.hand().max_separation));
-  return TestReading::Read(
-      touch,
-      Numbers("touch L %.1f N R %.1f N at a separation of %.1f mm; fingers reopened",
-              closed.arm.left_touch, closed.arm.right_touch, closed.arm.finger_separation * 1000));
 }
 
 // VISION: LOCATE-RELATIVE-TO-HAND from the approach point of where the failure left the hand.
@@ -136,7 +104,7 @@ TestReading VisionTest(const MoaInput& input, const ObjectDescriptor& object,
   const HandFrame look = ApproachFrame(at_failure, tuning);
   Vec3 up = world->hand().frame.position;
   up[2] = std::max(up[2], look.position[2]);
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(failure, up)));
   gatherer.Acquire(Primitive::MoveTo(look));
   const PrimitiveReply seen = gatherer.Acquire(Primitive::LocateRelativeToHand(object.name));
   if (seen.eye.completion != Completion::kCompleted) {
@@ -144,8 +112,8 @@ TestReading VisionTest(const MoaInput& input, const ObjectDescriptor& object,
   }
   world->RecordLocation(object.name, seen.eye, "LOCATE-RELATIVE-TO-HAND");
   const Vec3 offset = seen.eye.location - failure.position;
-  const double along = std::fabs(Dot(offset, Sliding(failure)));
-  const double across = std::fabs(Dot(offset, Pisv(failure)));
+  const double along = std::fabs(Dot(offset, HorizontalSliding(failure)));
+  const double across = std::fabs(Dot(offset, HorizontalPisv(failure)));
   const bool outside =
       along > separation / 2 || across > tuning.pad_half_width + seen.eye.width / 2;
   return TestReading::Read(
@@ -171,9 +139,9 @@ void ReturnToFailureHand(const MoaInput& input, InformationGatherer& gatherer,
   up[2] = travel;
   Vec3 over = failure.position;
   over[2] = travel;
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, up)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(failure, up)));
   if (!fingers_as_they_were) gatherer.Acquire(Primitive::Separate(input.failure_separation));
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(failure, over)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(failure, over)));
   gatherer.Acquire(Primitive::MoveTo(failure));
 }
 
@@ -227,20 +195,21 @@ TestReading ReadHandToGraspFeedback(std::string_view test, const MoaInput& input
 TestReading RunHandToGraspInformationTest(std::string_view test, const MoaInput& input,
                                           InformationGatherer& gatherer, WorldModel* world,
                                           const ActionTuning& tuning) {
+  const std::optional<ProbeSpec> probe = ParseProbe(test);
   if (test != "TOUCH-TEST" && test != "LEFT-BUMP-TEST" && test != "RIGHT-BUMP-TEST" &&
-      test != "CENTRE-BUMP-TEST" && test != "VISION") {
+      test != "CENTRE-BUMP-TEST" && test != "VISION" && !probe) {
     return TestReading::Unknown(test);
   }
   const ObjectDescriptor* found = world->FindObject(Arg(input.call, 0));
   if (found == nullptr || !found->located) return TestReading::NoReading("no located object");
   const ObjectDescriptor object = *found;
   if (input.from_failure_hand) ReturnToFailureHand(input, gatherer, *world, tuning);
-  if (test == "TOUCH-TEST") return TouchTest(gatherer, *world, tuning);
+  if (test == "TOUCH-TEST") return TouchAfterLift(tuning.touch_test_lift, gatherer, *world, tuning);
   if (test == "LEFT-BUMP-TEST") return BumpTest(+1, input, object, gatherer, *world, tuning);
   if (test == "RIGHT-BUMP-TEST") return BumpTest(-1, input, object, gatherer, *world, tuning);
   if (test == "CENTRE-BUMP-TEST") return CentreBumpTest(input, object, gatherer, *world, tuning);
   if (test == "VISION") return VisionTest(input, object, gatherer, world, tuning);
-  return TestReading::Unknown(test);
+  return RunHandToGraspProbe(*probe, input, object, gatherer, *world, tuning);
 }
 
 TestReading RunGraspInformationTest(std::string_view test, const MoaInput& input,
@@ -250,7 +219,7 @@ TestReading RunGraspInformationTest(std::string_view test, const MoaInput& input
   const ObjectDescriptor* found = world->FindObject(Arg(input.call, 0));
   if (found == nullptr || !found->located) return TestReading::NoReading("no located object");
   const HandFrame start = world->hand().frame;
-  const Vec3 pisv = Pisv(start);
+  const Vec3 pisv = HorizontalPisv(start);
   const ObjectDescriptor object = *found;
   const double travel = object.support_level + object.height + tuning.bump_lift;
   const double down =
@@ -258,19 +227,19 @@ TestReading RunGraspInformationTest(std::string_view test, const MoaInput& input
   const int probes = std::max(1, static_cast<int>(tuning.pisv_bump_distance / tuning.bump_step));
   Vec3 up = start.position;
   up[2] = std::max(up[2], travel);
-  gatherer.Acquire(Primitive::MoveTo(WithPosition(start, up)));
+  gatherer.Acquire(Primitive::MoveTo(AtPosition(start, up)));
   // fingers kept closed: probe beside the hand, nearest first, one side then the other; the
   // closed fingertips come down on the object's top where it lies (5.3, Fig 5.11)
   for (int side : {+1, -1}) {
     for (int k = 1; k <= probes; ++k) {
       Vec3 over = start.position + (side * k * tuning.bump_step) * pisv;
       over[2] = travel;
-      gatherer.Acquire(Primitive::MoveTo(WithPosition(start, over)));
+      gatherer.Acquire(Primitive::MoveTo(AtPosition(start, over)));
       Vec3 low = over;
       low[2] = down;
-      const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(WithPosition(start, low)));
+      const PrimitiveReply lowered = gatherer.Acquire(Primitive::MoveTo(AtPosition(start, low)));
       const double height = Fingertips(lowered.arm.hand, tuning)[2] - object.support_level;
-      gatherer.Acquire(Primitive::MoveTo(WithPosition(start, over)));
+      gatherer.Acquire(Primitive::MoveTo(AtPosition(start, over)));
       if (!Saturated(lowered) || height <= tuning.bump_above_ground) continue;
       // the fingertips came down on the near part of its top: its centre lies further out,
       // by about half its size

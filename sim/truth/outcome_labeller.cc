@@ -136,7 +136,21 @@ bool OnRock(bool contact, const HandSpans& pad, const HandSpans& rock) {
 }
 
 OutcomeLabel Label(const std::string& outcome, const Look& look, const std::string& why = "") {
-  return {outcome, why.empty() ? look.text : why + "; " + look.text};
+  OutcomeLabel label;
+  label.outcome = outcome;
+  label.description = why.empty() ? look.text : why + "; " + look.text;
+  return label;
+}
+
+// LabelMoveHandToGrasp's label with the signature of the state.
+OutcomeLabel WithSignature(OutcomeLabel label, const Look& look) {
+  const bool left = OnRock(look.contacts.left, look.left, look.rock);
+  const bool right = OnRock(look.contacts.right, look.right, look.rock);
+  label.pads = left && right ? "both" : left ? "left" : right ? "right" : "none";
+  const Span& rs = look.rock[kSliding];
+  label.reach_past_pads =
+      std::min(rs.hi - look.left[kSliding].centre(), look.right[kSliding].centre() - rs.lo);
+  return label;
 }
 
 std::string Format(const char* format, double value) {
@@ -157,9 +171,9 @@ RockBefore CaptureRock(const World& world, const std::string& rock_body) {
   return rock;
 }
 
-OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
-                                  const std::string& rock_body) {
-  const Look look = LookAt(world, before, rock_body);
+namespace {
+
+OutcomeLabel LabelHandToGraspLook(const Look& look) {
   const HandContacts& c = look.contacts;
   if (look.tilt > kKnockedOverDeg) {
     return Label("uncatalogued", look, Format("rock knocked over: tilted %.0f deg", look.tilt));
@@ -205,6 +219,14 @@ OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
   if (left) return Label("LEFT-TOUCH", look);
   if (right) return Label("RIGHT-TOUCH", look);
   return Label("OUTSIDE-GRASP", look);
+}
+
+}  // namespace
+
+OutcomeLabel LabelMoveHandToGrasp(const World& world, const RockBefore& before,
+                                  const std::string& rock_body) {
+  const Look look = LookAt(world, before, rock_body);
+  return WithSignature(LabelHandToGraspLook(look), look);
 }
 
 OutcomeLabel LabelGraspSlideOut(const World& world, const RockBefore& before_grasp,

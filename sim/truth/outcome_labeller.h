@@ -46,6 +46,12 @@ struct OutcomeLabel {
   std::string outcome;      // "LEFT-TOUCH", ..., "SLIDE-OUT-NEGATIVE", or "uncatalogued"
   std::string description;  // the evidence: contacts, the rock in hand coordinates (mm), and
                             // for "uncatalogued" what happened instead
+  // The physical signature of a MOVE-HAND-TO-GRASP state, by which outcome discovery clusters
+  // the uncatalogued ones: the pads resting on the rock ("both", "left", "right", "none"; ""
+  // for other labels), and along the sliding vector how far the rock reaches beyond the centre
+  // of the pad it reaches least (m; negative: it ends short of that pad's centre).
+  std::string pads;
+  double reach_past_pads = 0;
 };
 
 // The rock's pose captured before an action, to tell pushed and knocked-over rocks.

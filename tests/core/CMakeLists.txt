@@ -9,6 +9,7 @@ mend_add_test(core_world_model_test SOURCES world/world_model_test.cc LIBS mend_
 mend_add_test(core_execution_trace_test SOURCES trace/execution_trace_test.cc LIBS mend_core_testing)
 mend_add_test(core_action_routines_test SOURCES actions/action_routines_test.cc LIBS mend_core)
 mend_add_test(core_outcome_tests_test SOURCES actions/outcome_tests_test.cc LIBS mend_core)
+mend_add_test(core_outcome_probes_test SOURCES actions/outcome_probes_test.cc LIBS mend_core)
 mend_add_test(core_sexpr_test SOURCES kb/sexpr_test.cc LIBS mend_core)
 mend_add_test(core_suggest_test SOURCES suggest_test.cc LIBS mend_core)
 mend_add_test(core_diagnostic_test SOURCES diagnostic_test.cc LIBS mend_core)

@@ -19,3 +19,5 @@ mend_add_test(recovery_mend_recovery_handler_test SOURCES mend_recovery_handler_
   LIBS mend_recovery mend_core_testing)
 mend_add_test(recovery_bayes_outcome_analysis_test SOURCES bayes_outcome_analysis_test.cc
   LIBS mend_recovery)
+mend_add_test(recovery_human_aid_recovery_test SOURCES human_aid_recovery_test.cc
+  LIBS mend_recovery)

@@ -62,6 +62,23 @@ TEST(OutcomeLabellerTest, EverySetUpCaseGetsItsName) {
   }
 }
 
+TEST(OutcomeLabellerTest, TheSignatureSaysWhichPadsRestOnTheRockAndHowFarItReaches) {
+  World world(testing::MjcfPath("pickup.xml"));
+  const OutcomeSetup double_touch = SetUpOutcome(&world, OutcomeCase::kDoubleTouch);
+  const OutcomeLabel both = LabelMoveHandToGrasp(world, double_touch.rock_before);
+  ASSERT_EQ(both.outcome, "DOUBLE-TOUCH") << both.description;
+  EXPECT_EQ(both.pads, "both");
+  EXPECT_GT(both.reach_past_pads, 0) << both.description;  // past both pads' centres
+  for (OutcomeCase one : {OutcomeCase::kLeftTouch, OutcomeCase::kRightTouch}) {
+    const OutcomeSetup setup = SetUpOutcome(&world, one);
+    const OutcomeLabel label = LabelMoveHandToGrasp(world, setup.rock_before);
+    EXPECT_EQ(label.pads, one == OutcomeCase::kLeftTouch ? "left" : "right") << label.description;
+    EXPECT_LT(label.reach_past_pads, 0) << label.description;  // short of the other pad
+  }
+  const OutcomeSetup in_grasp = SetUpOutcome(&world, OutcomeCase::kInGrasp);
+  EXPECT_EQ(LabelMoveHandToGrasp(world, in_grasp.rock_before).pads, "none");
+}
+
 TEST(OutcomeLabellerTest, RockBesideTheClosedFingersThatDidNotMoveIsNoSlideOut) {
   // the pose captured after the GRASP: the rock lies beside the pads but did not move out
   World world(testing::MjcfPath("pickup.xml"));

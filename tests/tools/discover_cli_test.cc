@@ -64,6 +64,42 @@ TEST(DiscoverCliTest, SmallCampaignWritesTheJsonAndTheSummary) {
   EXPECT_THAT(summary, HasSubstr("## Minimum test set"));
 }
 
+TEST(DiscoverCliTest, ProbesAreReadFromEachFailureAndSeparationsReported) {
+  const std::string out = FreshTempDir("discover") + "/probes";
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 6 --seed 5 --out '" + out +
+                        "' --probes ALONG-PROBE-3,TOUCH-PROBE+20");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const nlohmann::json json = nlohmann::json::parse(ReadFile(out + "/discovery.json"));
+  for (const char* key : {"clusters", "separations", "readings_order"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  int failures = 0;
+  for (const nlohmann::json& r : json["records"]) {
+    if (r["kind"] != "action-failed") {
+      EXPECT_FALSE(r.contains("probes"));
+      continue;
+    }
+    ++failures;
+    ASSERT_EQ(r["probes"].size(), 2u);
+    EXPECT_EQ(r["probes"][0]["test"], "ALONG-PROBE-3");
+    EXPECT_EQ(r["probes"][1]["test"], "TOUCH-PROBE+20");
+    EXPECT_GT(r["probes"][0]["seconds"].get<double>(), 0);
+    EXPECT_TRUE(r["signature"].contains("pads"));
+  }
+  EXPECT_GT(failures, 0);
+  EXPECT_THAT(ReadFile(out + "/summary.md"), HasSubstr("## Clusters of uncatalogued states"));
+}
+
+TEST(DiscoverCliTest, AnUnknownProbeIsBadInputWithASuggestion) {
+  const std::string out = FreshTempDir("discover") + "/bad-probe";
+  auto result = RunMend("discover --action move-hand-to-grasp --trials 2 --out '" + out +
+                        "' --probes ALONG-PROBE-3,ALONG-PROBE-5MM");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("--probes: 'ALONG-PROBE-5MM' is no probe; did you mean 'ALONG-PROBE-5'?"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/discovery.json"));
+}
+
 TEST(DiscoverCliTest, UnknownActionIsBadInputWithASuggestion) {
   const std::string out = FreshTempDir("discover") + "/bad_action";
   auto result = RunMend("discover --action move-hand-to-grsp --trials 4 --out '" + out + "'");

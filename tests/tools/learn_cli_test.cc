@@ -53,5 +53,23 @@ TEST(LearnCliTest, ASmallRunWritesACheckedModelWithItsCountsForAnyJobs) {
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
+TEST(LearnCliTest, AProbeAddsItsTestAndTheNamedFig58StateWithHumanAid) {
+  const std::string dir = FreshTempDir("learn");
+  auto bad =
+      RunMend("learn --seeds 5 --trials 2 --probe ALONG-PROBE-33MM --out '" + dir + "/bad.kb'");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--probe ALONG-PROBE-33MM: no probe"));
+  auto r = RunMend("learn --seeds 5 --trials 6 --probe ALONG-PROBE-3 --out '" + dir + "/p.kb'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string text = ReadFile(dir + "/p.kb");
+  EXPECT_THAT(text, HasSubstr("--trials 6 --probe ALONG-PROBE-3"));
+  EXPECT_THAT(text, HasSubstr("(RECOVERY LONG-ONE-TOUCH HUMAN-AID)"));
+  EXPECT_THAT(text, HasSubstr("(ACQUIRE-WHEN ALONG-PROBE-3 DOUBLE-TOUCH LONG-ONE-TOUCH)"));
+  EXPECT_THAT(text, HasSubstr("(READINGS ALONG-PROBE-3 "));
+  EXPECT_THAT(text, HasSubstr("(ACQUIRE ALONG-PROBE-3 7 "));  // about 7 s of robot time
+  auto check = RunMend("check '" + dir + "/p.kb'");
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+}
+
 }  // namespace
 }  // namespace mend::tools

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/actions/outcome_probes.h"
 #include "core/knowledge_loader.h"
 #include "core/suggest.h"
 #include "render/image_io.h"
@@ -41,9 +42,33 @@ struct DiscoverOptions {
   std::string config;  // empty: bench/campaigns/discover-mhtg.toml
   int jobs = 0;        // 0: not given, the hardware threads
   std::string out;
-  std::string policy = "moa";  // "mend": also run the whole FRA, DECIDER, MOA chain
-  std::string outcome_model;   // a file whose model of the action replaces the shipped one
+  std::string policy = "moa";   // "mend": also run the whole FRA, DECIDER, MOA chain
+  std::string outcome_model;    // a file whose model of the action replaces the shipped one
+  std::string probes = "none";  // "none", "family" or NAME,NAME,...
 };
+
+// The probes of --probes: none, the whole family, or members of it named (with did-you-mean).
+std::vector<std::string> ProbesOrThrow(const std::string& text) {
+  if (text == "none") return {};
+  const std::vector<std::string> family = core::ProbeFamily();
+  if (text == "family") return family;
+  std::vector<std::string> probes;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string name = text.substr(start, end - start);
+    if (!core::ParseProbe(name)) {
+      throw campaign::UsageError(
+          "--probes: '" + name + "' is no probe" + core::DidYouMean(name, family) +
+          " (none, family, or members such as ALONG-PROBE+6, ACROSS-PROBE+10, TOUCH-PROBE+20: "
+          "a signed offset in mm, core/actions/outcome_probes.h)");
+    }
+    if (std::find(probes.begin(), probes.end(), name) == probes.end()) probes.push_back(name);
+    start = end + 1;
+  }
+  return probes;
+}
 
 std::string ActionOrThrow(const std::string& name) {
   std::string lower = name;
@@ -130,6 +155,7 @@ void PrintTotals(const campaign::DiscoveryTables& t, const std::filesystem::path
 
 int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   const std::string action = ActionOrThrow(options.action);
+  const std::vector<std::string> probes = ProbesOrThrow(options.probes);
   campaign::CheckOutputDir("--out", options.out);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
@@ -154,6 +180,7 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
   const std::filesystem::path dir = OutputDirOrThrow(options.out);
   run.jobs = campaign::ClampJobs(options.jobs, options.trials);
   run.data_dir = data_dir.string();
+  run.probes = probes;
   if (options.policy == "mend" || options.policy == "mend-bayes") run.chain = models;
   if (options.policy == "moa-bayes" || options.policy == "mend-bayes") {
     run.bayes = recovery::BayesOptions{};
@@ -180,7 +207,8 @@ int RunDiscover(const GlobalOptions& global, const DiscoverOptions& options) {
                                      CommandLine(options),
                                      campaign::DiscoveryDistributions(run.config),
                                      {},
-                                     campaign::CampaignProvenance(run.config, data_dir.string())};
+                                     campaign::CampaignProvenance(run.config, data_dir.string()),
+                                     campaign::ClusterUncatalogued(campaign.records, *model)};
   // a rerun replaces the last run's snapshots: discover owns DIR/snapshots/
   std::error_code error;
   std::filesystem::remove_all(dir / "snapshots", error);
@@ -240,6 +268,15 @@ void AddDiscoverCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
   command->add_option("--outcome-model", options->outcome_model,
                       "An outcome-model file (e.g. written by `mend learn`) whose model of the "
                       "action replaces the shipped one, for MOA and the chain alike");
+  command
+      ->add_option("--probes", options->probes,
+                   "Also read these information-gathering probes from each failure state, after "
+                   "the model's tests, and report how well each separates every kind of "
+                   "uncatalogued state from the outcome MEND took it for (summary.md, \"What "
+                   "separates them\"): none, family (ALONG-PROBE-9, -7, -6, -5, -4, -3, -2, -1, "
+                   "+2, ACROSS-PROBE+0 and "
+                   "+10, TOUCH-PROBE+0, +20, +40), or a comma-separated list of members")
+      ->capture_default_str();
   command->callback([=] { *exit_code = RunDiscover(*global, *options); });
 }
 

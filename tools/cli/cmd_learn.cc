@@ -1,6 +1,7 @@
 #include "tools/cli/cmd_learn.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,12 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "core/actions/outcome_probes.h"
+#include "core/suggest.h"
 #include "recovery/outcome_model_parser.h"
 #include "tools/campaign/discovery/outcome_discovery.h"
 #include "tools/campaign/discovery/outcome_discovery_tables.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/data_dir.h"
 #include "tools/campaign/learning/anomaly_calibration.h"
+#include "tools/campaign/learning/named_states.h"
 #include "tools/campaign/learning/outcome_learning.h"
 #include "tools/campaign/runner/indexed_runner.h"
 #include "tools/campaign/trial/policy_run.h"
@@ -39,6 +43,7 @@ struct LearnOptions {
   int trials = 500;
   int jobs = 0;
   std::string out;
+  std::string probe;  // a probe (core/actions/outcome_probes.h) and the named states to add
 };
 
 // "101-104" or "5,11" or "5,101-104": the seeds in order, each once. Throws UsageError.
@@ -89,8 +94,21 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
   }
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
-  const recovery::OutcomeModel* model = shipped.models.Find(kAction);
-  if (model == nullptr) throw campaign::UsageError(std::string("no outcome model of ") + kAction);
+  const recovery::OutcomeModel* shipped_model = shipped.models.Find(kAction);
+  if (shipped_model == nullptr) {
+    throw campaign::UsageError(std::string("no outcome model of ") + kAction);
+  }
+  if (!options.probe.empty() && !core::ParseProbe(options.probe)) {
+    throw campaign::UsageError("--probe " + options.probe + ": no probe" +
+                               core::DidYouMean(options.probe, core::ProbeFamily()) +
+                               " (e.g. ALONG-PROBE-5; core/actions/outcome_probes.h)");
+  }
+  // with a probe: the model discovery reads and learning fits has it, and the named states
+  const std::vector<campaign::NamedState> named =
+      options.probe.empty() ? std::vector<campaign::NamedState>{} : campaign::NamedStates();
+  const recovery::OutcomeModel extended =
+      campaign::WithNamedStates(*shipped_model, options.probe, named);
+  const recovery::OutcomeModel* model = &extended;
 
   CampaignFlags flags;
   flags.config =
@@ -102,6 +120,8 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
             << ", " << options.trials << " trials each" << std::endl;
   std::vector<campaign::DiscoveryTables> runs;
   std::vector<std::vector<campaign::TestValue>> catalogued;  // for the anomaly threshold
+  double probe_seconds = 0;
+  int probe_runs = 0;
   for (const uint64_t seed : seeds) {
     flags.seed = seed;
     campaign::DiscoveryOptions run;
@@ -117,8 +137,12 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
       std::fprintf(stderr, "learn: seed %llu: %d/%d trials (%.1f trials/s)\n",
                    static_cast<unsigned long long>(seed), done, total, s > 0 ? done / s : 0.0);
     };
-    const campaign::DiscoveryCampaign campaign =
-        campaign::RunDiscovery(run, shipped.knowledge, *model);
+    campaign::DiscoveryCampaign campaign = campaign::RunDiscovery(run, shipped.knowledge, *model);
+    campaign::NameStates(named, &campaign.records);
+    if (!options.probe.empty()) {
+      probe_seconds += campaign::MeanSeconds(campaign.records, options.probe);
+      ++probe_runs;
+    }
     runs.push_back(campaign::TabulateDiscovery(campaign.records, *model));
     for (const campaign::DiscoveryRecord& record : campaign.records) {
       const campaign::DiscoveryObservation& seen = record.observation;
@@ -129,6 +153,12 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
     }
   }
   campaign::LearnedModel learned = campaign::LearnOutcomeModel(*model, runs);
+  // the probe's cost: its robot time, the mean over the seeds of its mean simulated seconds
+  const double probe_cost =
+      probe_runs == 0 ? 0 : std::max(1.0, std::round(probe_seconds / probe_runs));
+  for (recovery::OutcomeTest& test : learned.model.tests) {
+    if (test.name == options.probe) test.cost = probe_cost;
+  }
   const campaign::AnomalyCalibration calibration =
       campaign::CalibrateAnomalyThreshold(learned.model, catalogued);
   learned.model.anomaly_threshold = calibration.threshold;
@@ -138,10 +168,11 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
     counts += (o == 0 ? "" : ", ") + learned.model.outcomes[o] + " " +
               std::to_string(learned.outcome_counts[o]);
   }
-  const std::vector<std::string> header = {
+  std::vector<std::string> header = {
       "Outcome model " + model->name + " of " + kAction + ", learned from physics by:",
       "  mend learn --config " + std::filesystem::path(flags.config).filename().string() +
-          " --seeds " + options.seeds + " --trials " + std::to_string(options.trials),
+          " --seeds " + options.seeds + " --trials " + std::to_string(options.trials) +
+          (options.probe.empty() ? "" : " --probe " + options.probe),
       "Outcome discovery on seeds " + SeedList(seeds) + " (" + std::to_string(options.trials) +
           " trials each): " + std::to_string(learned.failures) + " failures of the action,",
       "labelled " + counts + ".",
@@ -151,6 +182,13 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
       "READINGS, FREQUENCIES and ANOMALY-THRESHOLD are for the probabilistic MOA (policies",
       "moa-bayes and mend-bayes); the thesis's MOA reads only the entries.",
   };
+  for (const campaign::NamedState& state : named) {
+    header.push_back("Added by --probe " + options.probe + ": the test " + options.probe +
+                     " (cost " + std::to_string(static_cast<int>(probe_cost)) +
+                     ": its mean simulated seconds) and the outcome " + state.outcome + ",");
+    header.push_back("the uncatalogued training failures \"" + state.kind + "\" (thesis " +
+                     state.thesis + "), with RECOVERY HUMAN-AID.");
+  }
   const std::string text =
       campaign::LearnedModelText(learned, header, campaign::CalibrationNotes(calibration));
   // what is written must load as the shipped model does (`mend check` accepts it)
@@ -208,6 +246,13 @@ void AddLearnCommand(CLI::App* app, const GlobalOptions* global, int* exit_code)
       ->capture_default_str();
   AddJobsOption(command, &options->jobs, "each with its own world and GL context");
   command->add_option("--out", options->out, "The model file to write (FILE.kb)")->required();
+  command->add_option(
+      "--probe", options->probe,
+      "Also add this probe (core/actions/outcome_probes.h; the one `mend discover --probes "
+      "family` finds to separate best, e.g. ALONG-PROBE-5) as an ACQUIRE test, read in every "
+      "training failure, its cost its mean simulated seconds; and name the thesis's Fig 5.8 "
+      "(one finger on a rock longer than the open hand, uncatalogued) as outcome "
+      "LONG-ONE-TOUCH with RECOVERY HUMAN-AID, learned from those training failures");
   command->callback([=] { *exit_code = RunLearn(*global, *options); });
 }
 

@@ -99,10 +99,18 @@ std::string DerivedRuleText() {
 
 nlohmann::json DiscoveryRecordJson(const DiscoveryRecord& r) {
   const DiscoveryObservation& o = r.observation;
-  json tests = json::object(), details = json::array();
+  json tests = json::object(), details = json::array(), probes = json::array();
   for (const TestValue& v : o.tests) {
     tests[v.test] = v.read() ? json(v.value) : json(nullptr);
     details.push_back({{"test", v.test}, {"status", v.status}, {"detail", v.detail}});
+    if (v.acquire) details.back()["seconds"] = v.seconds;
+  }
+  for (const TestValue& v : o.probes) {
+    probes.push_back({{"test", v.test},
+                      {"value", v.read() ? json(v.value) : json(nullptr)},
+                      {"status", v.status},
+                      {"detail", v.detail},
+                      {"seconds", v.seconds}});
   }
   json record = {{"index", r.sample.index},
                  {"seed", r.sample.trial_seed},
@@ -119,6 +127,11 @@ nlohmann::json DiscoveryRecordJson(const DiscoveryRecord& r) {
                  {"moa_why", o.moa ? json(o.moa->why) : json(nullptr)},
                  {"tests_run", o.moa ? MoaJson(*o.moa) : json::array()},
                  {"fault", r.fault}};
+  if (o.labelled && !o.label.pads.empty()) {
+    record["signature"] = {{"pads", o.label.pads},
+                           {"reach_past_pads_mm", o.label.reach_past_pads * 1000}};
+  }
+  if (!o.probes.empty()) record["probes"] = probes;
   if (o.chain) {
     record["chain"] = {
         {"explanation", o.chain->explanation},
@@ -180,6 +193,10 @@ nlohmann::json DiscoveryJson(const DiscoveryReportInfo& info, const DiscoveryCam
   j["chain_anomalies_reported"] = t.chain_anomalies_reported;
   j["min_tests"] = MinimumTestsJson(t.min_tests);
   j["shipped_min_tests"] = MinimumTestsJson(t.shipped_min_tests);
+  const json clusters = StateClustersJson(info.clusters, info.snapshots);
+  j["clusters"] = clusters["clusters"];
+  j["separations"] = clusters["separations"];
+  j["readings_order"] = clusters["readings_order"];
   j["records"] = json::array();
   for (const DiscoveryRecord& r : campaign.records) {
     j["records"].push_back(DiscoveryRecordJson(r));
@@ -370,6 +387,7 @@ std::string DiscoverySummaryMarkdown(const DiscoveryReportInfo& info, const Disc
   MinTests("shipped matrix", t.shipped_min_tests, md);
   md << "\n";
   Uncatalogued(info, t, md);
+  StateClustersMarkdown(info.clusters, info.snapshots, md);
   return md.str();
 }
 

@@ -9,6 +9,7 @@
 
 #include "tools/campaign/discovery/outcome_discovery.h"
 #include "tools/campaign/discovery/outcome_discovery_tables.h"
+#include "tools/campaign/discovery/state_clusters.h"
 
 namespace mend::campaign {
 
@@ -23,6 +24,7 @@ struct DiscoveryReportInfo {
   // UncataloguedKind -> the snapshot's path relative to the output directory
   std::map<std::string, std::string> snapshots;
   nlohmann::json provenance;  // CampaignProvenance: the build and model files
+  StateClusters clusters;     // ClusterUncatalogued of the records
 };
 
 // "snapshots/rock-knocked-over.png": where the snapshot of an uncatalogued kind goes.

@@ -29,11 +29,12 @@ DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoveryS
                                   const recovery::OutcomeModel& model,
                                   const SnapshotWanted& snapshot_wanted,
                                   const recovery::OutcomeModels* chain,
-                                  const std::optional<recovery::BayesOptions>& bayes) {
+                                  const std::optional<recovery::BayesOptions>& bayes,
+                                  const std::vector<std::string>& probes) {
   DiscoveryRecord record;
   record.sample = sample;
   const sim::TrialConfig trial = TrialConfigFor(config, sample.world, data_dir);
-  DiscoveryHandler handler(model, "rock1", snapshot_wanted, chain, bayes);
+  DiscoveryHandler handler(model, "rock1", snapshot_wanted, chain, bayes, probes);
   try {
     const sim::TrialResult result = sim::RunTrial(
         trial, knowledge, handler, {&handler}, {},
@@ -113,7 +114,7 @@ DiscoveryCampaign RunDiscovery(const DiscoveryOptions& options, const core::Know
     }
     DiscoveryRecord record =
         RunDiscoveryTrial(options.config, SampleDiscoveryTrial(options.config, i), options.data_dir,
-                          knowledge, model, wanted, options.chain, options.bayes);
+                          knowledge, model, wanted, options.chain, options.bayes, options.probes);
     if (record.observation.snapshot) {
       store.Offer(UncataloguedKind(record.observation.label.description), i,
                   std::move(*record.observation.snapshot));

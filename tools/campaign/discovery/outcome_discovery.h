@@ -62,7 +62,8 @@ DiscoveryRecord RunDiscoveryTrial(const CampaignConfig& config, const DiscoveryS
                                   const recovery::OutcomeModel& model,
                                   const SnapshotWanted& snapshot_wanted = {},
                                   const recovery::OutcomeModels* chain = nullptr,
-                                  const std::optional<recovery::BayesOptions>& bayes = {});
+                                  const std::optional<recovery::BayesOptions>& bayes = {},
+                                  const std::vector<std::string>& probes = {});
 
 struct DiscoveryOptions {
   CampaignConfig config;  // the worlds (its trials and seed: the run's)
@@ -73,6 +74,9 @@ struct DiscoveryOptions {
   const recovery::OutcomeModels* chain = nullptr;
   // Set: MOA (alone and in the chain) is the probabilistic one (policies moa-bayes, mend-bayes)
   std::optional<recovery::BayesOptions> bayes;
+  // Information-gathering probes read from each failure state after the model's tests
+  // (core/actions/outcome_probes.h): what the search for a separating test measures
+  std::vector<std::string> probes;
   // Called after each trial, serialised, with the number done (progress reports).
   std::function<void(int done, int total)> progress;
 };

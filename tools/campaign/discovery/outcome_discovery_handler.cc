@@ -87,6 +87,7 @@ MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis) {
     value.identified = analysis.identified;
   }
   value.why = analysis.why;
+  value.human_aid = analysis.human_aid;
   for (const recovery::OutcomeTestRun& run : analysis.tests_run) {
     value.tests_run.push_back(
         {run.test, StatusName(run.reading.status),
@@ -102,12 +103,14 @@ MoaValue MoaValueOf(const recovery::OutcomeAnalysis& analysis) {
 DiscoveryHandler::DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
                                    SnapshotWanted snapshot_wanted,
                                    const recovery::OutcomeModels* chain,
-                                   std::optional<recovery::BayesOptions> bayes)
+                                   std::optional<recovery::BayesOptions> bayes,
+                                   std::vector<std::string> probes)
     : model_(model),
       rock_body_(std::move(rock_body)),
       snapshot_wanted_(std::move(snapshot_wanted)),
       chain_(chain),
-      bayes_(std::move(bayes)) {}
+      bayes_(std::move(bayes)),
+      probes_(std::move(probes)) {}
 
 void DiscoveryHandler::SetWorld(sim::World* world, sim::ErrorSources* errors) {
   world_ = world;
@@ -149,6 +152,31 @@ void DiscoveryHandler::Label() {
   state.Restore();
 }
 
+TestValue DiscoveryHandler::ReadFromFailure(const std::string& test, core::RecoveryContext& context,
+                                            const core::MoaInput& input,
+                                            const core::ActionRoutines& routines,
+                                            const PhysicsSnapshot& physics,
+                                            const core::WorldModel& belief) {
+  // from the failure state, with the belief at the failure
+  physics.Restore();
+  context.world = belief;
+  const double start = world_->data()->time;
+  const core::TestReading reading =
+      routines.RunInformationTest(test, input, context.gatherer, &context.world);
+  TestValue value{test,
+                  true,
+                  StatusName(reading.status),
+                  reading.status == core::TestReading::Status::kRead && reading.value,
+                  reading.detail,
+                  world_->data()->time - start};
+  if (!world_->fault().empty()) {
+    value.status = "fault";
+    value.value = false;
+    value.detail = world_->fault();
+  }
+  return value;
+}
+
 std::vector<TestValue> DiscoveryHandler::ReadEveryTest(core::RecoveryContext& context,
                                                        const core::MoaInput& input,
                                                        const core::ActionRoutines& routines,
@@ -160,17 +188,7 @@ std::vector<TestValue> DiscoveryHandler::ReadEveryTest(core::RecoveryContext& co
       values.push_back(ValueOf(test, routines.ReadFeedbackTest(test.name, input, context.world)));
       continue;
     }
-    // each information-gathering action from the failure state, with the belief at the failure
-    physics.Restore();
-    context.world = belief;
-    TestValue value = ValueOf(
-        test, routines.RunInformationTest(test.name, input, context.gatherer, &context.world));
-    if (!world_->fault().empty()) {
-      value.status = "fault";
-      value.value = false;
-      value.detail = world_->fault();
-    }
-    values.push_back(std::move(value));
+    values.push_back(ReadFromFailure(test.name, context, input, routines, physics, belief));
   }
   physics.Restore();
   context.world = belief;
@@ -224,6 +242,12 @@ core::RecoveryDecision DiscoveryHandler::Recover(core::RecoveryContext& context)
   const core::HandFrame failure_hand = context.world.hand().frame;
   const core::MoaInput input{node->call, context.replies, failure_hand, context.failure};
   observation_.tests = ReadEveryTest(context, input, *routines, physics, belief);
+  for (const std::string& probe : probes_) {
+    observation_.probes.push_back(
+        ReadFromFailure(probe, context, input, *routines, physics, belief));
+  }
+  physics.Restore();
+  context.world = belief;
   // then MEND's own analysis, from the same state
   observation_.moa = MoaValueOf(recovery::RunOutcomeAnalysis(model_, context, {}, bayes_));
   if (chain_ != nullptr) {

@@ -62,6 +62,7 @@ struct TestValue {
   std::string status;    // "read", "no-reading", "unknown-test", "fault", "error"
   bool value = false;    // meaningful when status == "read"
   std::string detail;    // the numbers behind it
+  double seconds = 0;    // the simulated time it took (information-gathering actions)
   bool read() const { return status == "read"; }
 };
 
@@ -79,6 +80,10 @@ struct MoaValue {
   std::string identified;  // the outcome, or "" when none was
   std::vector<MoaTestValue> tests_run;
   std::string why;
+  bool human_aid = false;  // identified an outcome whose recovery is HUMAN-AID
+  // MOA reported the state as beyond what MEND can recover: it eliminated every outcome, or it
+  // identified one the model knows MEND cannot recover (HUMAN-AID)
+  bool reported_anomaly() const { return result == "anomaly" || human_aid; }
 };
 
 // What MEND's whole chain (policy mend: FRA, then DECIDER, then MOA when DECIDER sends the
@@ -108,7 +113,7 @@ struct ChainValue {
   // outcome: its MOA eliminated every outcome, it asked for human aid at once, or the
   // recovery that followed its decision (an outcome's, or a SIMPLE reason's) asked for it
   bool reported_anomaly() const {
-    return (moa && moa->result == "anomaly") || decision == "human_aid" || recovery_asked_for_aid;
+    return (moa && moa->reported_anomaly()) || decision == "human_aid" || recovery_asked_for_aid;
   }
 };
 
@@ -125,6 +130,7 @@ struct DiscoveryObservation {
   bool labelled = false;
   sim::OutcomeLabel label;          // truth at the failure (or at completion for kNoFailure)
   std::vector<TestValue> tests;     // kActionFailed: every test of the model, in model order
+  std::vector<TestValue> probes;    // kActionFailed: every probe asked for, in that order
   std::optional<MoaValue> moa;      // kActionFailed
   std::optional<ChainValue> chain;  // kActionFailed, when the chain was asked for
   std::optional<render::CameraImage> snapshot;  // the overview camera at the labelling
@@ -151,10 +157,13 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
   // `model` must outlive the handler; `rock_body` is the MJCF body of the action's object.
   // With `chain` (which must outlive the handler), MEND's whole chain also runs from the
   // failure state, after the direct MOA. With `bayes`, both use the probabilistic MOA.
+  // `probes` (core/actions/outcome_probes.h, or any information-gathering action the
+  // action's routines run) are read after the model's tests, each from the failure state.
   DiscoveryHandler(const recovery::OutcomeModel& model, std::string rock_body,
                    SnapshotWanted snapshot_wanted = {},
                    const recovery::OutcomeModels* chain = nullptr,
-                   std::optional<recovery::BayesOptions> bayes = std::nullopt);
+                   std::optional<recovery::BayesOptions> bayes = std::nullopt,
+                   std::vector<std::string> probes = {});
 
   // RunTrial's world_ready.
   void SetWorld(sim::World* world, sim::ErrorSources* errors);
@@ -171,12 +180,17 @@ class DiscoveryHandler : public core::RecoveryHandler, public core::ExecutiveObs
                                        const core::ActionRoutines& routines,
                                        const PhysicsSnapshot& physics,
                                        const core::WorldModel& belief);
+  // Information-gathering action `test` from the failure state, timed.
+  TestValue ReadFromFailure(const std::string& test, core::RecoveryContext& context,
+                            const core::MoaInput& input, const core::ActionRoutines& routines,
+                            const PhysicsSnapshot& physics, const core::WorldModel& belief);
 
   const recovery::OutcomeModel& model_;
   std::string rock_body_;
   SnapshotWanted snapshot_wanted_;
   const recovery::OutcomeModels* chain_;
   std::optional<recovery::BayesOptions> bayes_;
+  std::vector<std::string> probes_;
   std::unique_ptr<recovery::MendRecoveryHandler> mend_;  // the chain, once it ran
   sim::World* world_ = nullptr;
   sim::ErrorSources* errors_ = nullptr;

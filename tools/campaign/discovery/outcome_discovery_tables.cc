@@ -54,20 +54,14 @@ void AddContradictions(const std::vector<DiscoveryRecord>& records, DiscoveryTab
 bool SameRecovery(const recovery::OutcomeModel& model, const std::string& a, const std::string& b) {
   const recovery::OutcomeRecovery* ra = model.RecoveryOf(a);
   const recovery::OutcomeRecovery* rb = model.RecoveryOf(b);
-  if (ra == nullptr || rb == nullptr || ra->steps.size() != rb->steps.size()) return false;
-  for (std::size_t i = 0; i < ra->steps.size(); ++i) {
-    if (ra->steps[i].name != rb->steps[i].name || ra->steps[i].args != rb->steps[i].args) {
-      return false;
-    }
-  }
-  return true;
+  return ra != nullptr && rb != nullptr && recovery::RecoveryKey(*ra) == recovery::RecoveryKey(*rb);
 }
 
 // Whether an analysis answered a failure labelled `label` right: the label itself when it is
 // catalogued; when it is not, an anomaly reported, by MOA ("anomaly") or by the recovery that
 // followed the outcome MOA identified (`reported_later`, thesis 5.2.5).
 bool Right(const MoaValue& moa, const std::string& label, bool catalogued, bool reported_later) {
-  return catalogued ? IdentifiedName(moa) == label : moa.result == "anomaly" || reported_later;
+  return catalogued ? IdentifiedName(moa) == label : moa.reported_anomaly() || reported_later;
 }
 
 // The frequencies (every record) and, for a trial whose action did not fail, the truth as it
@@ -95,7 +89,7 @@ void CountMoa(const DiscoveryRecord& record, const std::string& label, int outco
       record.observation.chain && record.observation.chain->anomaly_after_recovery();
   if (!catalogued) {
     ++tables->uncatalogued_cases;
-    if (moa.result == "anomaly") {
+    if (moa.reported_anomaly()) {
       ++tables->anomaly_reported;
       ++tables->anomaly_reported_by_moa;
     } else if (reported_later) {

@@ -87,14 +87,16 @@ struct DiscoveryTables {
     return moa_cases == 0 ? 0.0 : double(moa_same_recovery) / moa_cases;
   }
   // Over every failure of the action where MOA ran, catalogued or not: right when MOA
-  // identified a catalogued label, or, for an uncatalogued state, answered "anomaly" or (with
+  // identified a catalogued label, or, for an uncatalogued state, reported an anomaly
+  // (MoaValue::reported_anomaly: "anomaly", or an outcome whose recovery is HUMAN-AID) or (with
   // the chain) identified an outcome whose recovery then asked for human aid (thesis 5.2.5:
   // the recovery of a catalogued case that is not the situation fails).
   int all_cases = 0;
   int all_correct = 0;
   double moa_accuracy_all() const { return all_cases == 0 ? 0.0 : double(all_correct) / all_cases; }
   // The uncatalogued failures where MOA ran, and those reported as anomalies: by MOA (every
-  // outcome eliminated), or by the recovery that followed the chain's identification.
+  // outcome eliminated, or one whose recovery is HUMAN-AID identified), or by the recovery that
+  // followed the chain's identification.
   int uncatalogued_cases = 0;
   int anomaly_reported = 0;
   int anomaly_reported_by_moa = 0;

@@ -232,7 +232,8 @@ campaign::DiscoveryRecord Synthetic(int index, const std::string& label, bool a,
   r.kind = "action-failed";
   r.observation.kind = campaign::DiscoveryObservation::Kind::kActionFailed;
   r.observation.labelled = true;
-  r.observation.label = {label, label == "uncatalogued" ? "rock knocked over: tilted 40 deg" : ""};
+  r.observation.label.outcome = label;
+  r.observation.label.description = label == "uncatalogued" ? "rock knocked over: tilted 40 deg" : "";
   r.observation.tests = {{"A", false, "read", a, ""}, {"B", true, "read", b, ""}};
   r.observation.moa = campaign::MoaValue{moa.empty() ? "anomaly" : "identified", moa, {}, ""};
   return r;
@@ -245,7 +246,7 @@ TEST(DiscoveryTablesTest, TabulatesFrequenciesMatricesContradictionsAndAccuracy)
   model.outcomes = {"X", "Y"};
   model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, -1}, {}, {}},
                  {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}, {}}};
-  model.recoveries = {{"X", {}, {}}, {"Y", {{"SEARCH-LEFT", {"rock"}, {}}}, {}}};
+  model.recoveries = {{"X", {}, false, {}}, {"Y", {{"SEARCH-LEFT", {"rock"}, {}}}, false, {}}};
   std::vector<campaign::DiscoveryRecord> records;
   for (int i = 0; i < 20; ++i) records.push_back(Synthetic(i, "X", true, i < 10, "X"));
   for (int i = 20; i < 29; ++i) records.push_back(Synthetic(i, "Y", i == 20, false, "Y"));
@@ -321,6 +322,33 @@ TEST(DiscoveryTablesTest, AllFailuresAnomalyRecallAndChainCountUncataloguedState
   EXPECT_EQ(t.chain_cases, 10);
   EXPECT_EQ(t.chain_reached_moa, 8);
   EXPECT_EQ(t.chain_correct, 7);  // 0..5, and the anomaly on 8; X on uncatalogued 9 is wrong
+}
+
+// An outcome the model knows MEND cannot recover (RECOVERY HUMAN-AID, a named uncatalogued
+// state) is an anomaly report when the truth is uncatalogued, and a mistake when it is not.
+TEST(DiscoveryTablesTest, IdentifyingAHumanAidOutcomeReportsAnAnomaly) {
+  recovery::OutcomeModel model;
+  model.name = "TOY";
+  model.action = "MOVE-HAND-TO-GRASP";
+  model.outcomes = {"X", "LONG"};
+  model.tests = {{"A", recovery::OutcomeTest::Kind::kFeedback, 0, {1, 0}, {}, {}},
+                 {"B", recovery::OutcomeTest::Kind::kAcquire, 1, {0, 1}, {}, {}}};
+  std::vector<campaign::DiscoveryRecord> records;
+  records.push_back(Synthetic(0, "uncatalogued", true, true, "LONG"));
+  records.back().observation.moa->human_aid = true;
+  records.push_back(Synthetic(1, "uncatalogued", true, true, "X"));
+  records.push_back(Synthetic(2, "X", true, true, "LONG"));
+  records.back().observation.moa->human_aid = true;
+  const campaign::DiscoveryTables t = campaign::TabulateDiscovery(records, model);
+  EXPECT_EQ(t.uncatalogued_cases, 2);
+  EXPECT_EQ(t.anomaly_reported, 1);
+  EXPECT_EQ(t.anomaly_reported_by_moa, 1);
+  EXPECT_EQ(t.moa_cases, 1);
+  EXPECT_EQ(t.moa_correct, 0);  // X taken for LONG
+  EXPECT_EQ(t.all_correct, 1);
+  campaign::ChainValue chain;
+  chain.moa = *records[0].observation.moa;
+  EXPECT_TRUE(chain.reported_anomaly());
 }
 
 // Thesis 5.2.5's second kind of anomaly: MOA takes the state for a catalogued outcome and the
