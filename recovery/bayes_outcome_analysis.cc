@@ -36,6 +36,17 @@ int NextAcquire(const OutcomeModel& model, const OutcomeBelief& belief, const st
 }
 
 // The most probable recovery class, and its most probable outcome (-1: no outcomes).
+// ANOMALY-THRESHOLDS: the readings' likelihood given each outcome is below that outcome's
+// threshold (an outcome without one is never unlike them).
+bool UnlikeEveryOutcome(const OutcomeModel& model, const std::vector<double>& given) {
+  if (model.anomaly_thresholds.empty()) return false;
+  for (std::size_t o = 0; o < given.size(); ++o) {
+    const std::optional<double>& threshold = model.anomaly_thresholds[o];
+    if (!threshold || given[o] >= *threshold) return false;
+  }
+  return true;
+}
+
 int BestOutcome(const OutcomeModel& model, const OutcomeBelief& belief) {
   const std::vector<double> classes = belief.ClassPosterior();
   const std::vector<double> posterior = belief.Posterior();
@@ -132,6 +143,17 @@ OutcomeAnalysis AnalyseOutcomesBayes(const OutcomeModel& model, OutcomeTestReade
   const int best = BestOutcome(model, belief);
   if (best < 0) {
     analysis.why = "the model has no outcomes";
+    return analysis;
+  }
+  for (std::size_t o = 0; o < model.outcomes.size(); ++o) {
+    analysis.outcome_log_likelihoods.push_back(belief.LogLikelihoodGiven(static_cast<int>(o)));
+  }
+  if (UnlikeEveryOutcome(model, analysis.outcome_log_likelihoods)) {
+    analysis.result = OutcomeAnalysis::Result::kAnomaly;
+    analysis.why = "anomaly: the readings are unlike every outcome (log-likelihood given " +
+                   model.outcomes[best] + ", the likeliest, " +
+                   Fixed(analysis.outcome_log_likelihoods[best], 2) + ", below its threshold " +
+                   Fixed(*model.anomaly_thresholds[best], 2) + ")";
     return analysis;
   }
   const double likelihood = *analysis.log_likelihood;

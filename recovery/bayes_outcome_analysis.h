@@ -6,8 +6,10 @@
 // about the recovery class per unit of cost is run (recovery/outcome_belief.h); then an
 // ACQUIRE-WHEN test that tells apart outcomes sharing the likeliest recovery, which the
 // recovery may need (PISV-BUMP-TEST finds the object's side and place, 5.2.3). At the end, an
-// anomaly when the readings' log-likelihood under the catalogued outcomes is below the model's
-// ANOMALY-THRESHOLD (calibrated by `mend learn`); ambiguous, as in the thesis's MOA, when a test
+// anomaly when the readings are unlike every catalogued outcome: their log-likelihood given
+// each outcome below its ANOMALY-THRESHOLDS entry (calibrated per outcome by `mend learn`), or
+// (an older model) their log-likelihood under all of them below its one ANOMALY-THRESHOLD;
+// ambiguous, as in the thesis's MOA, when a test
 // gave no reading and no recovery reached `level`, or the recovery's measurement gave none;
 // else the most probable outcome of the likeliest recovery is identified and its recovery
 // given, its posterior in `why` (below `level` when no test was left).

@@ -55,6 +55,7 @@ struct OutcomeAnalysis {
   // per outcome of the model, and the natural log of the readings' likelihood; else empty.
   std::vector<double> posterior;
   std::optional<double> log_likelihood;
+  std::vector<double> outcome_log_likelihoods;  // log P(readings | o), one per outcome
 };
 
 // "identified", "ambiguous", "anomaly".

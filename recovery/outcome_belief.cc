@@ -69,6 +69,7 @@ OutcomeBelief::OutcomeBelief(const OutcomeModel& model, const BeliefOptions& opt
     : likelihoods_(TrueLikelihoods(model, options)), classes_(RecoveryClasses(model)) {
   for (const int c : classes_) class_count_ = std::max(class_count_, c + 1);
   for (const double p : OutcomePrior(model)) log_weights_.push_back(std::log(p));
+  log_prior_ = log_weights_;
 }
 
 void OutcomeBelief::Observe(int test, bool value) {
@@ -95,6 +96,10 @@ std::vector<double> OutcomeBelief::ClassPosterior() const {
 
 double OutcomeBelief::LogLikelihood() const {
   return log_weights_.empty() ? 0 : LogSum(log_weights_);
+}
+
+double OutcomeBelief::LogLikelihoodGiven(int o) const {
+  return log_weights_[o] - log_prior_[o];
 }
 
 double OutcomeBelief::ProbabilityTrue(int test) const {

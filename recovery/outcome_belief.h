@@ -48,6 +48,9 @@ class OutcomeBelief {
   // The natural log of the readings' likelihood under the catalogued outcomes,
   // log sum_o prior(o) prod_t P(reading_t | o); 0 before any reading.
   double LogLikelihood() const;
+  // The natural log of the readings' likelihood given outcome `o` alone,
+  // log prod_t P(reading_t | o); 0 before any reading.
+  double LogLikelihoodGiven(int o) const;
   // The probability that `test` reads true now.
   double ProbabilityTrue(int test) const;
   // How much reading `test` is expected to lower the entropy (in nats) of the recovery-class
@@ -59,6 +62,7 @@ class OutcomeBelief {
   std::vector<int> classes_;
   int class_count_ = 0;
   std::vector<double> log_weights_;  // log prior + log likelihood, per outcome
+  std::vector<double> log_prior_;
 };
 
 }  // namespace mend::recovery

@@ -93,6 +93,12 @@ struct OutcomeModel {
   // likelihood under the catalogued outcomes below which the probabilistic MOA calls the state
   // an anomaly (recovery/bayes_outcome_analysis.h).
   std::optional<double> anomaly_threshold;
+  // The ANOMALY-THRESHOLDS clause (a learned model), one per outcome: the natural log of the
+  // readings' likelihood given that outcome below which the readings are unlike it; the state
+  // is an anomaly when they are unlike every outcome. nullopt (NONE in the file): too few
+  // training failures of that outcome to calibrate one, so no state is unlike it. Empty when
+  // not given; a model has this clause or ANOMALY-THRESHOLD, not both.
+  std::vector<std::optional<double>> anomaly_thresholds;
   core::SourceLocation where;  // of the model's name
 
   // Index of `outcome` / `test`, or -1.

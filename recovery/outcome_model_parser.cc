@@ -20,8 +20,9 @@ using core::SourceLocation;
 
 const std::vector<std::string>& ClauseNames() {
   static const std::vector<std::string> names = {
-      "ACTION",       "APPLIES-TO", "OUTCOMES", "FEEDBACK",    "ACQUIRE",
-      "ACQUIRE-WHEN", "RECOVERY",   "READINGS", "FREQUENCIES", "ANOMALY-THRESHOLD"};
+      "ACTION",      "APPLIES-TO",        "OUTCOMES",          "FEEDBACK",
+      "ACQUIRE",     "ACQUIRE-WHEN",      "RECOVERY",          "READINGS",
+      "FREQUENCIES", "ANOMALY-THRESHOLD", "ANOMALY-THRESHOLDS"};
   return names;
 }
 
@@ -95,6 +96,15 @@ class ModelReader {
     for (const SExpr* clause : clauses["READINGS"]) ReadReadings(*clause);
     if (const SExpr* frequencies = Once(clauses["FREQUENCIES"])) ReadFrequencies(*frequencies);
     if (const SExpr* threshold = Once(clauses["ANOMALY-THRESHOLD"])) ReadThreshold(*threshold);
+    if (const SExpr* thresholds = Once(clauses["ANOMALY-THRESHOLDS"])) {
+      if (model_.anomaly_threshold) {
+        Error(thresholds->items.front(),
+              "give ANOMALY-THRESHOLD (one for the readings) or ANOMALY-THRESHOLDS (one per "
+              "outcome), not both");
+      } else {
+        ReadThresholds(*thresholds);
+      }
+    }
     for (std::size_t i = 0; i < model_.outcomes.size(); ++i) {
       if (model_.RecoveryOf(model_.outcomes[i]) != nullptr) continue;
       Error(outcome_where_[i], "outcome '" + model_.outcomes[i] +
@@ -443,6 +453,30 @@ class ModelReader {
       return;
     }
     model_.anomaly_threshold = *value.value;
+  }
+
+  // (ANOMALY-THRESHOLDS x ...): one log-likelihood (at most 0) or NONE per outcome.
+  void ReadThresholds(const SExpr& clause) {
+    bool ok = OnePerOutcome(clause, 1, "thresholds");
+    std::vector<std::optional<double>> thresholds;
+    for (std::size_t i = 1; i < clause.items.size(); ++i) {
+      const SExpr& item = clause.items[i];
+      if (item.is_atom() && item.atom == "NONE") {
+        thresholds.push_back(std::nullopt);
+        continue;
+      }
+      const core::Converted<double> value =
+          item.is_atom() ? core::ToNumber(item.atom, -HUGE_VAL, 0)
+                         : core::Converted<double>{std::nullopt, "not a number"};
+      if (!value.ok()) {
+        Error(item, "expected a log-likelihood (a number at most 0) or NONE, found " +
+                        core::QuoteForm(item));
+        ok = false;
+        continue;
+      }
+      thresholds.push_back(*value.value);
+    }
+    if (ok) model_.anomaly_thresholds = std::move(thresholds);
   }
 
   // A step argument: one of the ACTION's parameters or FAILURE-HAND.

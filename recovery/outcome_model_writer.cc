@@ -90,6 +90,13 @@ std::string OutcomeModelText(const OutcomeModel& model, const OutcomeModelNotes&
     clauses.push_back({Comments(notes.anomaly_threshold, "  "),
                        "(ANOMALY-THRESHOLD " + CostText(*model.anomaly_threshold) + ")"});
   }
+  if (!model.anomaly_thresholds.empty()) {
+    std::string line = "(ANOMALY-THRESHOLDS";
+    for (const std::optional<double>& x : model.anomaly_thresholds) {
+      line += " " + (x ? CostText(*x) : std::string("NONE"));
+    }
+    clauses.push_back({Comments(notes.anomaly_threshold, "  "), line + ")"});
+  }
   std::string text = Comments(notes.header, "") + "(OUTCOME-MODEL " + model.name;
   for (const auto& [comments, line] : clauses) text += "\n" + comments + "  " + line;
   return text + ")\n";

@@ -17,14 +17,14 @@ struct OutcomeModelNotes {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> test_comments;
   std::vector<std::string> frequencies;        // above the FREQUENCIES clause
-  std::vector<std::string> anomaly_threshold;  // above the ANOMALY-THRESHOLD clause
+  std::vector<std::string> anomaly_threshold;  // above the ANOMALY-THRESHOLD(S) clause
 };
 
 // `model` as an OUTCOME-MODEL form: ACTION, APPLIES-TO (when it has reasons), OUTCOMES, the
 // tests in order (FEEDBACK, or ACQUIRE with its cost), the ACQUIRE-WHEN rules in order, one
-// RECOVERY per outcome (NULL-PLAN when it has no steps); a learned model's READINGS after each
-// test's row, then its FREQUENCIES and ANOMALY-THRESHOLD. Parsing the text gives back the same
-// model, apart from source locations.
+// RECOVERY per outcome (NULL-PLAN when it has no steps, or HUMAN-AID); a learned model's
+// READINGS after each test's row, then its FREQUENCIES and ANOMALY-THRESHOLD(S). Parsing the text
+// gives back the same model, apart from source locations.
 std::string OutcomeModelText(const OutcomeModel& model, const OutcomeModelNotes& notes = {});
 
 }  // namespace mend::recovery

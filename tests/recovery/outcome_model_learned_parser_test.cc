@@ -85,5 +85,23 @@ TEST(LearnedOutcomeModelClauses, TheThresholdIsOneLogLikelihoodAtMostZero) {
                                          "first at line 10:3"));
 }
 
+TEST(LearnedOutcomeModelClauses, AnomalyThresholdsAreOnePerOutcomeOrNoneAndNotBesideTheOne) {
+  const core::Parsed<OutcomeModels> parsed =
+      ParseOutcomeModels(WithClause("(ANOMALY-THRESHOLDS -4.5 NONE -3)"), "m.kb");
+  ASSERT_TRUE(parsed.ok()) << Messages(parsed.diagnostics).front();
+  EXPECT_THAT(parsed.value->models.front().anomaly_thresholds,
+              ElementsAre(std::optional<double>(-4.5), std::nullopt, std::optional<double>(-3)));
+  EXPECT_THAT(Errors(WithClause("(ANOMALY-THRESHOLDS -4 NONE x)")),
+              ElementsAre("m.kb:10:31: error: expected a log-likelihood (a number at most 0) or "
+                          "NONE, found 'x'"));
+  EXPECT_THAT(Errors(WithClause("(ANOMALY-THRESHOLDS -4 -2)")),
+              ElementsAre("m.kb:10:4: error: expected 3 thresholds (one per outcome), found 2"));
+  std::string both = WithClause("(ANOMALY-THRESHOLD -4)");
+  both.insert(both.rfind(')'), "\n  (ANOMALY-THRESHOLDS -4 -2 -1)");
+  EXPECT_THAT(Errors(both), ElementsAre("m.kb:11:4: error: give ANOMALY-THRESHOLD (one for the "
+                                        "readings) or ANOMALY-THRESHOLDS (one per outcome), not "
+                                        "both"));
+}
+
 }  // namespace
 }  // namespace mend::recovery

@@ -119,7 +119,7 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
   std::cout << "mend learn: " << kAction << " (" << model->name << "), seeds " << SeedList(seeds)
             << ", " << options.trials << " trials each" << std::endl;
   std::vector<campaign::DiscoveryTables> runs;
-  std::vector<std::vector<campaign::TestValue>> catalogued;  // for the anomaly threshold
+  std::vector<campaign::CalibrationFailure> catalogued;  // for the anomaly thresholds
   double probe_seconds = 0;
   int probe_runs = 0;
   for (const uint64_t seed : seeds) {
@@ -146,9 +146,9 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
     runs.push_back(campaign::TabulateDiscovery(campaign.records, *model));
     for (const campaign::DiscoveryRecord& record : campaign.records) {
       const campaign::DiscoveryObservation& seen = record.observation;
-      if (record.kind == "action-failed" && seen.labelled &&
-          model->OutcomeIndex(seen.label.outcome) >= 0) {
-        catalogued.push_back(seen.tests);
+      const int outcome = model->OutcomeIndex(seen.label.outcome);
+      if (record.kind == "action-failed" && seen.labelled && outcome >= 0) {
+        catalogued.push_back({outcome, seen.tests});
       }
     }
   }
@@ -160,8 +160,8 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
     if (test.name == options.probe) test.cost = probe_cost;
   }
   const campaign::AnomalyCalibration calibration =
-      campaign::CalibrateAnomalyThreshold(learned.model, catalogued);
-  learned.model.anomaly_threshold = calibration.threshold;
+      campaign::CalibrateAnomalyThresholds(learned.model, catalogued);
+  learned.model.anomaly_thresholds = campaign::Thresholds(calibration);
 
   std::string counts;
   for (std::size_t o = 0; o < learned.model.outcomes.size(); ++o) {
@@ -179,7 +179,7 @@ int RunLearn(const GlobalOptions& global, const LearnOptions& options) {
       "Each entry from the Jeffreys Beta posterior of its test reading true in its outcome: 1",
       "when the 95% credible interval's lower bound is at least 0.9, -1 when its upper bound is",
       "at most 0.1, else 0. Costs, ACQUIRE-WHEN rules and recoveries are the shipped model's.",
-      "READINGS, FREQUENCIES and ANOMALY-THRESHOLD are for the probabilistic MOA (policies",
+      "READINGS, FREQUENCIES and ANOMALY-THRESHOLDS are for the probabilistic MOA (policies",
       "moa-bayes and mend-bayes); the thesis's MOA reads only the entries.",
   };
   for (const campaign::NamedState& state : named) {
@@ -231,9 +231,10 @@ void AddLearnCommand(CLI::App* app, const GlobalOptions* global, int* exit_code)
       "is at most 0.1, else 0). Writes FILE.kb in the format of "
       "core/knowledge/outcomes/move_hand_to_grasp.kb, each row with its counts, costs, "
       "ACQUIRE-WHEN rules and recoveries kept from the shipped model, and for the probabilistic "
-      "MOA (policies moa-bayes, mend-bayes) the counts as READINGS and FREQUENCIES and an "
-      "ANOMALY-THRESHOLD calibrated on the catalogued training failures (split conformal, at "
-      "most 5% of them below it); prints the entries that differ from it. Deterministic for the "
+      "MOA (policies moa-bayes, mend-bayes) the counts as READINGS and FREQUENCIES and "
+      "ANOMALY-THRESHOLDS calibrated on the catalogued training failures (split conformal per "
+      "outcome: at most 5% of each outcome's failures below its threshold); prints the entries "
+      "that differ from it. Deterministic for the "
       "seeds and trials, whatever --jobs. Progress on "
       "stderr. Exits 0 when written, 2 on bad input.");
   command->add_option("--config", options->config,

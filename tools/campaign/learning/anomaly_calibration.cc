@@ -52,39 +52,75 @@ recovery::OutcomeAnalysis ReplayBayes(const recovery::OutcomeModel& model,
   return recovery::AnalyseOutcomesBayes(model, reader, {}, "FAILURE-HAND", options);
 }
 
-AnomalyCalibration CalibrateAnomalyThreshold(const recovery::OutcomeModel& model,
-                                             const std::vector<std::vector<TestValue>>& failures,
-                                             double rate, const recovery::BayesOptions& options) {
+AnomalyCalibration CalibrateAnomalyThresholds(const recovery::OutcomeModel& model,
+                                              const std::vector<CalibrationFailure>& failures,
+                                              double rate, const recovery::BayesOptions& options) {
   recovery::OutcomeModel unthresholded = model;
   unthresholded.anomaly_threshold.reset();
-  std::vector<double> scores;
-  for (const std::vector<TestValue>& tests : failures) {
-    scores.push_back(ReplayBayes(unthresholded, tests, options).log_likelihood.value_or(0));
+  unthresholded.anomaly_thresholds.clear();
+  // each failure's readings as the MOA takes them, scored given every outcome
+  std::vector<std::vector<double>> given;
+  std::vector<std::vector<double>> scores(model.outcomes.size());
+  for (const CalibrationFailure& failure : failures) {
+    given.push_back(ReplayBayes(unthresholded, failure.tests, options).outcome_log_likelihoods);
+    if (failure.outcome >= 0 && failure.outcome < static_cast<int>(scores.size()) &&
+        given.back().size() == scores.size()) {
+      scores[failure.outcome].push_back(given.back()[failure.outcome]);
+    }
   }
-  std::sort(scores.begin(), scores.end());
   AnomalyCalibration calibration;
   calibration.rate = rate;
-  calibration.failures = static_cast<int>(scores.size());
-  calibration.rank = static_cast<int>(std::floor(rate * (calibration.failures + 1)));
-  if (calibration.rank < 1) return calibration;
-  calibration.threshold = scores[calibration.rank - 1];
-  calibration.below = static_cast<int>(
-      std::lower_bound(scores.begin(), scores.end(), *calibration.threshold) - scores.begin());
+  for (std::size_t o = 0; o < model.outcomes.size(); ++o) {
+    std::vector<double>& s = scores[o];
+    std::sort(s.begin(), s.end());
+    OutcomeCalibration c;
+    c.outcome = model.outcomes[o];
+    c.failures = static_cast<int>(s.size());
+    c.rank = static_cast<int>(std::floor(rate * (c.failures + 1)));
+    if (c.rank >= 1) {
+      c.threshold = s[c.rank - 1];
+      c.below = static_cast<int>(std::lower_bound(s.begin(), s.end(), *c.threshold) - s.begin());
+    }
+    calibration.outcomes.push_back(c);
+  }
+  // how many training failures the thresholds call anomalous: unlike every outcome
+  const std::vector<std::optional<double>> thresholds = Thresholds(calibration);
+  for (const std::vector<double>& g : given) {
+    if (g.size() != thresholds.size()) continue;
+    ++calibration.failures;
+    bool unlike = !thresholds.empty();
+    for (std::size_t o = 0; o < g.size() && unlike; ++o) {
+      unlike = thresholds[o] && g[o] < *thresholds[o];
+    }
+    calibration.anomalous += unlike;
+  }
   return calibration;
 }
 
+std::vector<std::optional<double>> Thresholds(const AnomalyCalibration& calibration) {
+  std::vector<std::optional<double>> thresholds;
+  for (const OutcomeCalibration& c : calibration.outcomes) thresholds.push_back(c.threshold);
+  return thresholds;
+}
+
 std::vector<std::string> CalibrationNotes(const AnomalyCalibration& c) {
-  if (!c.threshold) {
-    return {"No ANOMALY-THRESHOLD: " + std::to_string(c.failures) +
-            " catalogued training failures are too few for a false-anomaly rate of " +
-            Number("%.2f", c.rate) + "."};
+  std::vector<std::string> lines = {
+      "The probabilistic MOA's anomaly thresholds (split conformal per outcome, false-anomaly",
+      "rate " + Number("%.2f", c.rate) +
+          "): for each outcome, the k-th lowest log-likelihood of the readings the MOA",
+      "takes, given that outcome, over that outcome's n training failures, k = floor(" +
+          Number("%.2f", c.rate),
+      "(n + 1)); a state below every outcome's threshold is an anomaly. Per outcome:"};
+  for (const OutcomeCalibration& o : c.outcomes) {
+    lines.push_back("  " + o.outcome + ": " +
+                    (o.threshold ? Ordinal(o.rank) + " of " + std::to_string(o.failures) + ", " +
+                                       std::to_string(o.below) + " below it"
+                                 : std::to_string(o.failures) + " failures, too few: NONE"));
   }
-  return {"The probabilistic MOA's anomaly threshold (split conformal, false-anomaly rate " +
-              Number("%.2f", c.rate) + "): the",
-          Ordinal(c.rank) + " lowest log-likelihood of its readings over the " +
-              std::to_string(c.failures) + " catalogued training failures; " +
-              std::to_string(c.below) + " of them (" +
-              Number("%.1f", 100.0 * c.below / c.failures) + "%) fall below it."};
+  lines.push_back("Training failures below every outcome's threshold: " +
+                  std::to_string(c.anomalous) + " of " + std::to_string(c.failures) + " (" +
+                  Number("%.1f", c.failures == 0 ? 0.0 : 100.0 * c.anomalous / c.failures) + "%).");
+  return lines;
 }
 
 }  // namespace mend::campaign
