@@ -88,6 +88,11 @@ TEST(DiscoverCliTest, ProbesAreReadFromEachFailureAndSeparationsReported) {
   }
   EXPECT_GT(failures, 0);
   EXPECT_THAT(ReadFile(out + "/summary.md"), HasSubstr("## Clusters of uncatalogued states"));
+  // the same bytes with more workers than trials' failures and than cores
+  auto again = RunMend("discover --action move-hand-to-grasp --trials 6 --seed 5 --out '" + out +
+                       "-j5' --jobs 5 --probes ALONG-PROBE-3,TOUCH-PROBE+20");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(ReadFile(out + "/discovery.json"), ReadFile(out + "-j5/discovery.json"));
 }
 
 TEST(DiscoverCliTest, AnUnknownProbeIsBadInputWithASuggestion) {
