@@ -95,6 +95,7 @@ std::optional<ProbeSpec> ParseProbe(std::string_view name) {
                      [](char c) { return c >= '0' && c <= '9'; })) {
       return std::nullopt;
     }
+    if (number.size() == 3 && number[1] == '0') return std::nullopt;  // "+07": spelled "+7"
     const int value = std::atoi(std::string(number.substr(1)).c_str());
     ProbeSpec spec{kind.kind, number[0] == '-' ? -value : value};
     if (spec.kind == ProbeSpec::Kind::kTouch && spec.millimetres < 0) return std::nullopt;

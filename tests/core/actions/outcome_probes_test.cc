@@ -29,9 +29,9 @@ TEST(ProbeNames, EveryFamilyMemberRoundTrips) {
 }
 
 TEST(ProbeNames, OnlyOneSpellingOfEachMember) {
-  for (const char* bad :
-       {"ALONG-PROBE", "ALONG-PROBE6", "ALONG-PROBE+", "ALONG-PROBE+6MM", "ALONG-PROBE+100",
-        "ALONG-PROBE-0", "TOUCH-PROBE-5", "along-probe+6", "SIDEWAYS-PROBE+6", "TOUCH-TEST"}) {
+  for (const char* bad : {"ALONG-PROBE", "ALONG-PROBE6", "ALONG-PROBE+", "ALONG-PROBE+6MM",
+                          "ALONG-PROBE+100", "ALONG-PROBE-0", "ALONG-PROBE-07", "TOUCH-PROBE-5",
+                          "along-probe+6", "SIDEWAYS-PROBE+6", "TOUCH-TEST"}) {
     EXPECT_FALSE(ParseProbe(bad)) << bad;
   }
 }
