@@ -56,6 +56,15 @@ void PhysicsSnapshot::Restore() const {
   if (errors_ != nullptr) *errors_ = errors_state_;
 }
 
+const TestValue* FindReading(const DiscoveryObservation& observation, const std::string& test) {
+  for (const std::vector<TestValue>* values : {&observation.tests, &observation.probes}) {
+    for (const TestValue& v : *values) {
+      if (v.test == test) return &v;
+    }
+  }
+  return nullptr;
+}
+
 std::string UncataloguedKind(const std::string& description) {
   std::string kind = description.substr(0, description.find_first_of(":;"));
   const std::size_t digit = kind.find_first_of("0123456789");

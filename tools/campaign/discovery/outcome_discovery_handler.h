@@ -136,6 +136,10 @@ struct DiscoveryObservation {
   std::optional<render::CameraImage> snapshot;  // the overview camera at the labelling
 };
 
+// The reading of `test` in `observation`: among its model tests, then its probes; null if
+// neither has it.
+const TestValue* FindReading(const DiscoveryObservation& observation, const std::string& test);
+
 // Decides whether an uncatalogued state of kind `kind` (UncataloguedKind) is worth a
 // snapshot; empty: never.
 using SnapshotWanted = std::function<bool(const std::string& kind)>;

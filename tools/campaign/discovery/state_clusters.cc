@@ -37,16 +37,6 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
 }
 
-// The readings of `test` (a model test or a probe) in record `r`, if any.
-const TestValue* Reading(const DiscoveryRecord& r, const std::string& test) {
-  for (const std::vector<TestValue>* values : {&r.observation.tests, &r.observation.probes}) {
-    for (const TestValue& v : *values) {
-      if (v.test == test) return &v;
-    }
-  }
-  return nullptr;
-}
-
 // An uncatalogued state of kind `kind` that MEND's analysis took for `outcome`.
 bool TakenFor(const DiscoveryRecord& r, const std::string& kind, const std::string& outcome) {
   const sim::OutcomeLabel& label = r.observation.label;
@@ -84,7 +74,7 @@ PairSeparation Separate(const std::vector<DiscoveryRecord>& records,
       const sim::OutcomeLabel& label = r.observation.label;
       const bool on_kind = TakenFor(r, kind, outcome);
       if (!on_kind && label.outcome != outcome) continue;
-      const TestValue* v = Reading(r, s.test);
+      const TestValue* v = FindReading(r.observation, s.test);
       if (v == nullptr || !v->read()) continue;
       EmpiricalCell& cell = on_kind ? s.on_kind : s.on_outcome;
       ++cell.n;

@@ -57,14 +57,10 @@ double MeanSeconds(const std::vector<DiscoveryRecord>& records, const std::strin
   int n = 0;
   for (const DiscoveryRecord& record : records) {
     if (record.kind != "action-failed") continue;
-    for (const std::vector<TestValue>* values :
-         {&record.observation.tests, &record.observation.probes}) {
-      for (const TestValue& v : *values) {
-        if (v.test != test || !v.read()) continue;
-        seconds += v.seconds;
-        ++n;
-      }
-    }
+    const TestValue* v = FindReading(record.observation, test);
+    if (v == nullptr || !v->read()) continue;
+    seconds += v->seconds;
+    ++n;
   }
   return n == 0 ? 0 : seconds / n;
 }
