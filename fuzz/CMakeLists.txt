@@ -13,6 +13,7 @@ set(_mend_fuzzers
   test_matrix_fuzzer:mend_outcome_models
   campaign_config_fuzzer:mend_campaign_config
   json_lines_fuzzer:mend_campaign_io
+  policy_message_fuzzer:mend_policy_messages
 )
 add_custom_target(mend_fuzzers)
 foreach(entry IN LISTS _mend_fuzzers)

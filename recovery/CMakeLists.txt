@@ -23,7 +23,6 @@ add_library(mend_recovery
   multiple_outcome_analysis.cc
   bayes_outcome_analysis.cc
   outcome_belief.cc
-  policy.cc
   replan_recovery_handler.cc
   retry_recovery_handler.cc
   recovery_episode.cc
@@ -32,3 +31,13 @@ add_library(mend_recovery
 )
 target_link_libraries(mend_recovery PUBLIC mend_outcome_models mend_core)
 
+
+# mend_policies: the registry (policy.cc) and every policy of policies/, one file each. A
+# policy registers itself at static initialisation, so nothing refers to its file: link
+# mend_recovery_policies, which takes this archive whole (no registration is dropped).
+file(GLOB _mend_policy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/policies/*.cc)
+add_library(mend_policies policy.cc ${_mend_policy_sources})
+target_link_libraries(mend_policies PUBLIC mend_recovery)
+add_library(mend_recovery_policies INTERFACE)
+target_link_libraries(mend_recovery_policies INTERFACE
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,mend_policies>" mend_recovery)

@@ -1,90 +1,73 @@
 #include "recovery/policy.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 #include <utility>
-
-#include "recovery/mend_recovery_handler.h"
-#include "recovery/moa_recovery_handler.h"
-#include "recovery/replan_recovery_handler.h"
-#include "recovery/retry_recovery_handler.h"
 
 namespace mend::recovery {
 namespace {
 
-// Policy `none`: achieves false preconditions as core does, aborts at the first failure.
-class NoneRecoveryHandler : public RecordingRecoveryHandler {
- public:
-  core::RecoveryDecision Recover(core::RecoveryContext& context) override {
-    RecoveryEpisode episode = StartEpisode(context);
-    episode.decision = RecoveryEpisode::Decision::kAborted;
-    episode.why = "policy none: abort at the first failure";
-    Record(episode);
-    return core::RecoveryDecision::Abort(
-        core::AbortReport(context, "Policy none: no recovery attempted; human aid requested."));
-  }
-};
-
-constexpr std::pair<Policy, std::string_view> kPolicies[] = {{Policy::kNone, "none"},
-                                                             {Policy::kRetry, "retry"},
-                                                             {Policy::kReplan, "replan"},
-                                                             {Policy::kFra, "fra"},
-                                                             {Policy::kMoa, "moa"},
-                                                             {Policy::kMend, "mend"},
-                                                             {Policy::kMoaBayes, "moa-bayes"},
-                                                             {Policy::kMendBayes, "mend-bayes"}};
-
-const OutcomeModels& ModelsOf(const PolicyOptions& options) {
-  static const OutcomeModels kNoModels;
-  return options.outcome_models != nullptr ? *options.outcome_models : kNoModels;
+// The registry: a function-local static, so that registrations from any file's static
+// initialisation find it constructed.
+std::vector<PolicyEntry>& Registry() {
+  static std::vector<PolicyEntry> entries;
+  return entries;
 }
 
 }  // namespace
 
-std::string_view PolicyName(Policy policy) {
-  for (const auto& [value, name] : kPolicies) {
-    if (value == policy) return name;
-  }
-  return "none";
+const OutcomeModels& PolicyOptions::models() const {
+  static const OutcomeModels kNoModels;
+  return outcome_models != nullptr ? *outcome_models : kNoModels;
 }
 
-std::optional<Policy> ParsePolicy(std::string_view name) {
-  for (const auto& [value, spelled] : kPolicies) {
-    if (spelled == name) return value;
+bool RegisterPolicy(PolicyEntry entry) {
+  const char* problem = entry.name.empty()       ? "a policy with no name"
+                        : !entry.make            ? "a policy with no factory"
+                        : FindPolicy(entry.name) ? "a second policy of that name"
+                                                 : nullptr;
+  if (problem != nullptr) {
+    std::fprintf(stderr, "mend: cannot register policy '%s': %s\n", entry.name.c_str(), problem);
+    std::abort();
   }
-  return std::nullopt;
+  Registry().push_back(std::move(entry));
+  return true;
 }
 
-bool UsesOutcomeModels(Policy policy) {
-  return policy == Policy::kMoa || policy == Policy::kMend || policy == Policy::kMoaBayes ||
-         policy == Policy::kMendBayes;
+const PolicyEntry* FindPolicy(std::string_view name) {
+  for (const PolicyEntry& entry : Registry()) {
+    if (entry.name == name) return &entry;
+  }
+  return nullptr;
+}
+
+std::vector<const PolicyEntry*> RegisteredPolicies() {
+  std::vector<const PolicyEntry*> all;
+  for (const PolicyEntry& entry : Registry()) all.push_back(&entry);
+  std::sort(all.begin(), all.end(), [](const PolicyEntry* a, const PolicyEntry* b) {
+    return a->rank != b->rank ? a->rank < b->rank : a->name < b->name;
+  });
+  return all;
 }
 
 std::vector<std::string> PolicyNames() {
   std::vector<std::string> names;
-  for (const auto& [value, name] : kPolicies) names.emplace_back(name);
+  for (const PolicyEntry* entry : RegisteredPolicies()) names.push_back(entry->name);
   return names;
 }
 
-std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(Policy policy,
+bool UsesOutcomeModels(std::string_view name) {
+  const PolicyEntry* entry = FindPolicy(name);
+  return entry != nullptr && entry->uses_outcome_models;
+}
+
+std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(std::string_view name,
                                                               const PolicyOptions& options) {
-  switch (policy) {
-    case Policy::kNone:
-      return std::make_unique<NoneRecoveryHandler>();
-    case Policy::kRetry:
-      return std::make_unique<RetryRecoveryHandler>(options.retry_limit, options.fra);
-    case Policy::kReplan:
-      return std::make_unique<ReplanRecoveryHandler>(options.fra);
-    case Policy::kFra:
-      return std::make_unique<FraRecoveryHandler>(options.fra);
-    case Policy::kMoa:
-      return std::make_unique<MoaRecoveryHandler>(ModelsOf(options), options.fra);
-    case Policy::kMend:
-      return std::make_unique<MendRecoveryHandler>(ModelsOf(options), options.fra);
-    case Policy::kMoaBayes:
-      return std::make_unique<MoaRecoveryHandler>(ModelsOf(options), options.fra, options.bayes);
-    case Policy::kMendBayes:
-      return std::make_unique<MendRecoveryHandler>(ModelsOf(options), options.fra, options.bayes);
-  }
-  return std::make_unique<NoneRecoveryHandler>();
+  const PolicyEntry* entry = FindPolicy(name);
+  if (entry == nullptr) throw std::invalid_argument("unknown policy '" + std::string(name) + "'");
+  return entry->make(options);
 }
 
 }  // namespace mend::recovery

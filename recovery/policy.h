@@ -1,13 +1,15 @@
-// Recovery policies, chosen with `--policy`: `none` aborts at the first failure; `retry`
-// repeats the failed action and `replan` locates again and re-enters the plan (the baselines of
-// thesis 1.3, no failure analysis); `fra` is failure reason analysis with PLAN-PATCHER (chapter
-// 4); `moa` multiple outcome analysis alone (chapter 5); `mend` both, joined by DECIDER (5.5);
-// `moa-bayes` and `mend-bayes` the last two with the probabilistic MOA (issue 21).
+// Recovery policies, chosen by name with `--policy`, from a registry that every policy joins
+// with one MEND_REGISTER_POLICY in its own file (recovery/policies/, README.md there): the
+// built-ins are `none` (abort at the first failure), `retry` and `replan` (the baselines of
+// thesis 1.3, no failure analysis), `fra` (failure reason analysis with PLAN-PATCHER, chapter
+// 4), `moa` (multiple outcome analysis alone, chapter 5), `mend` (both, joined by DECIDER, 5.5)
+// and `moa-bayes`, `mend-bayes` (the last two with the probabilistic MOA, issue 21). --help,
+// "did you mean", the config check, the summary and the report read the names from here.
 #ifndef MEND_RECOVERY_POLICY_H_
 #define MEND_RECOVERY_POLICY_H_
 
+#include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,46 +21,62 @@
 
 namespace mend::recovery {
 
-enum class Policy {
-  kNone,    // abort at the first failure, asking for human aid
-  kRetry,   // repeat the failed action, at most retry_limit times each
-  kReplan,  // discard the failed action's beliefs, LOCATE again, re-enter the plan (PLANEX)
-  kFra,     // failure reason analysis + PLAN-PATCHER
-  kMoa,     // multiple outcome analysis + the outcome's recovery
-  kMend,    // FRA, DECIDER, MOA for COMPLEX reasons, PLAN-PATCHER
-  // issue 21: the same, with the probabilistic MOA (recovery/bayes_outcome_analysis.h)
-  kMoaBayes,   // kMoa with it
-  kMendBayes,  // kMend with it
-};
-
-// "none", "retry", "replan", "fra", "moa", "mend", "moa-bayes", "mend-bayes".
-std::string_view PolicyName(Policy policy);
-
-// The policy spelled `name`, or nothing.
-std::optional<Policy> ParsePolicy(std::string_view name);
-
-// Whether `policy` runs multiple outcome analysis (and so needs the outcome models).
-bool UsesOutcomeModels(Policy policy);
-
-// Every policy name, in declaration order (for --help and "did you mean").
-std::vector<std::string> PolicyNames();
-
 struct PolicyOptions {
   FraOptions fra;  // the recovery budget (every policy but none)
-  // kRetry: how many times the same failed action is repeated per trial.
+  // retry: how many times the same failed action is repeated per trial.
   int retry_limit = 2;
-  // The outcome models for kMoa and kMend (not owned; must outlive the handler). None: no
-  // action has a model, so MOA never applies.
+  // The outcome models for the policies that run MOA (not owned; must outlive the handler).
+  // None: no action has a model, so MOA never applies.
   const OutcomeModels* outcome_models = nullptr;
-  // kMoaBayes and kMendBayes: the probabilistic MOA's options.
+  // moa-bayes and mend-bayes: the probabilistic MOA's options.
   BayesOptions bayes;
+
+  // The outcome models, or an empty set when none were given.
+  const OutcomeModels& models() const;
 };
 
-// A new handler for `policy`, one per trial (or Reset between trials); its episodes() say
-// what it did.
-std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(Policy policy,
+// A new handler for one trial (or Reset between trials); its episodes() say what it did.
+using PolicyFactory =
+    std::function<std::unique_ptr<RecordingRecoveryHandler>(const PolicyOptions& options)>;
+
+struct PolicyEntry {
+  std::string name;                  // as `--policy` spells it: lower case, e.g. "mend-bayes"
+  std::string help;                  // one line for --help: what it does on a failure
+  int rank = 100;                    // the order of the lists (then the name): built-ins 0-99
+  bool uses_outcome_models = false;  // it runs multiple outcome analysis
+  PolicyFactory make;
+};
+
+// Adds `entry` to the registry (at static initialisation, through MEND_REGISTER_POLICY). A
+// second policy of the same name, an empty name or no factory is a programming error: it is
+// reported on stderr and the program aborts.
+bool RegisterPolicy(PolicyEntry entry);
+
+// The policy registered as `name` (exact spelling), or null.
+const PolicyEntry* FindPolicy(std::string_view name);
+
+// Every registered policy, by rank and then name (for --help and "did you mean").
+std::vector<const PolicyEntry*> RegisteredPolicies();
+std::vector<std::string> PolicyNames();
+
+// Whether policy `name` runs multiple outcome analysis (and so needs the outcome models);
+// false for a name not registered.
+bool UsesOutcomeModels(std::string_view name);
+
+// A new handler for policy `name`. Throws std::invalid_argument for a name not registered.
+std::unique_ptr<RecordingRecoveryHandler> MakeRecoveryHandler(std::string_view name,
                                                               const PolicyOptions& options = {});
 
 }  // namespace mend::recovery
+
+// Registers a policy from its own .cc file in recovery/policies/: `id` is a C++ identifier
+// unique to the file, the rest a PolicyEntry's initialiser, e.g.
+//   MEND_REGISTER_POLICY(kRetryFra, {"retry-fra", "repeat once, then FRA", 100, false,
+//                                    [](const PolicyOptions& o) { return ...; }});
+#define MEND_REGISTER_POLICY(id, ...)                                              \
+  namespace {                                                                      \
+  [[maybe_unused]] const bool id =                                                 \
+      ::mend::recovery::RegisterPolicy(::mend::recovery::PolicyEntry __VA_ARGS__); \
+  }
 
 #endif  // MEND_RECOVERY_POLICY_H_

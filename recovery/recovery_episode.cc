@@ -12,6 +12,10 @@ std::string_view DecisionName(RecoveryEpisode::Decision decision) {
       return "budget_exhausted";
     case RecoveryEpisode::Decision::kAborted:
       return "aborted";
+    case RecoveryEpisode::Decision::kPolicyError:
+      return "policy_error";
+    case RecoveryEpisode::Decision::kPolicyTimeout:
+      return "policy_timeout";
   }
   return "aborted";
 }
@@ -26,6 +30,10 @@ std::string_view TrialStatusName(TrialStatus status) {
       return "aborted";
     case TrialStatus::kBudgetExhausted:
       return "budget_exhausted";
+    case TrialStatus::kPolicyError:
+      return "policy_error";
+    case TrialStatus::kPolicyTimeout:
+      return "policy_timeout";
   }
   return "aborted";
 }
@@ -41,6 +49,10 @@ TrialStatus StatusOf(const core::RunResult& result, const std::vector<RecoveryEp
       return TrialStatus::kHumanAid;
     case RecoveryEpisode::Decision::kBudgetExhausted:
       return TrialStatus::kBudgetExhausted;
+    case RecoveryEpisode::Decision::kPolicyError:
+      return TrialStatus::kPolicyError;
+    case RecoveryEpisode::Decision::kPolicyTimeout:
+      return TrialStatus::kPolicyTimeout;
     case RecoveryEpisode::Decision::kPatched:
     case RecoveryEpisode::Decision::kAborted:
       return TrialStatus::kAborted;

@@ -22,6 +22,10 @@ struct RecoveryEpisode {
     kHumanAid,         // a constraint error, or no explanation, or no patch: abort, ask
     kBudgetExhausted,  // a patch was found but the trial's recovery budget is spent
     kAborted,          // policy `none`: no recovery attempted
+    // An external policy's fault (tools/campaign/external/): a reply that breaks the protocol,
+    // a process that died, or no reply in time. `why` says which.
+    kPolicyError,
+    kPolicyTimeout,
   };
 
   int failed_node = -1;
@@ -38,13 +42,20 @@ struct RecoveryEpisode {
   std::string why;
 };
 
-// "patched", "human_aid", "budget_exhausted", "aborted".
+// "patched", "human_aid", "budget_exhausted", "aborted", "policy_error", "policy_timeout".
 std::string_view DecisionName(RecoveryEpisode::Decision decision);
 
 // How a trial ended, as the scenario and campaign records spell it.
-enum class TrialStatus { kSuccess, kHumanAid, kAborted, kBudgetExhausted };
+enum class TrialStatus {
+  kSuccess,
+  kHumanAid,
+  kAborted,
+  kBudgetExhausted,
+  kPolicyError,    // an external policy's fault ended the trial
+  kPolicyTimeout,  // an external policy did not answer in time
+};
 
-// "success", "human_aid", "aborted", "budget_exhausted".
+// "success", "human_aid", "aborted", "budget_exhausted", "policy_error", "policy_timeout".
 std::string_view TrialStatusName(TrialStatus status);
 
 // The status of a run: success when achieved; otherwise what the episode of the node that

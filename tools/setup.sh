@@ -43,6 +43,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   graphviz chromium slurm-wlm munge time
   clang libclang-rt-14-dev
+  python3 python3-jsonschema
 )
 
 if [ "$install" = 1 ]; then

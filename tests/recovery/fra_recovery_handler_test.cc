@@ -16,7 +16,7 @@ using Decision = RecoveryEpisode::Decision;
 
 // A scene playing scenario `name` (its error sources: recovery_scene.h) and its request.
 struct Scenario {
-  explicit Scenario(const std::string& name, Policy policy = Policy::kFra,
+  explicit Scenario(const std::string& name, std::string_view policy = "fra",
                     PolicyOptions options = {})
       : scene(test::ShippedKnowledge(), policy, options),
         request(test::SetUpScenario(name, &scene)) {}
@@ -160,7 +160,7 @@ const RecoveryEpisode& LostOnTheWayUp(test::RecoveryScene* scene, double weaker_
 // way up from a grasp one pad hardly bore was held by an edge, off-centre, and WITHIN-GRASP
 // leads back to the LOCATION it came from.
 TEST(FraScenarioTest, ARockLostOnTheWayUpFromAnEdgeGraspLeadsBackToItsLocation) {
-  test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
+  test::RecoveryScene scene(test::ShippedKnowledge(), "fra", {});
   core::RunResult result;
   const RecoveryEpisode& episode = LostOnTheWayUp(&scene, 0.3, &result);
   EXPECT_EQ(episode.tree.fra_rationale,
@@ -181,7 +181,7 @@ TEST(FraScenarioTest, ARockLostOnTheWayUpFromAnEdgeGraspLeadsBackToItsLocation) 
 // ... and from a grasp both pads bore, the rock was between the fingers and slid out of the
 // grip (too slippery or too heavy for it): LIFT's SLIDE-OUT, corrected as GRASP's is (5.3).
 TEST(FraScenarioTest, ARockLostOnTheWayUpFromAFirmGraspSlidOutOfTheGrip) {
-  test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kFra, {});
+  test::RecoveryScene scene(test::ShippedKnowledge(), "fra", {});
   core::RunResult result;
   const RecoveryEpisode& episode = LostOnTheWayUp(&scene, -1, &result);
   EXPECT_EQ(episode.tree.fra_rationale,
@@ -223,7 +223,7 @@ TEST(FraScenarioTest, UnknownScenarioNamesAreRejected) {
 TEST(FraRecoveryHandlerTest, BudgetExhaustedWhenTheSameServoErrorKeepsRecurring) {
   PolicyOptions options;
   options.fra.max_patches = 2;
-  Scenario s("operational", Policy::kFra, options);
+  Scenario s("operational", "fra", options);
   for (int move : {4, 6}) {  // the servo error recurs on every grasp move
     s.scene.faulty_arm.FailMove(move, core::Completion::kToleranceExceeded, {0, 0.015, 0});
   }

@@ -27,7 +27,8 @@ const OutcomeModels& ShippedModels() {
 }
 
 struct Scenario {
-  Scenario(const std::string& name, Policy policy, const OutcomeModels* models = &ShippedModels())
+  Scenario(const std::string& name, std::string_view policy,
+           const OutcomeModels* models = &ShippedModels())
       : scene(test::ShippedKnowledge(), policy, Options(models)),
         request(test::SetUpScenario(name, &scene)) {}
   static PolicyOptions Options(const OutcomeModels* models) {
@@ -48,7 +49,7 @@ std::vector<std::string> TestsRun(const OutcomeAnalysis& analysis) {
 }
 
 TEST(MendPolicyTest, ASimpleServoErrorGoesStraightToThePlanPatcher) {
-  Scenario s("operational", Policy::kMend);
+  Scenario s("operational", "mend");
   const core::RunResult result = s.Run();
   EXPECT_EQ(StatusOf(result, s.scene.episodes()), TrialStatus::kSuccess) << result.report;
   ASSERT_EQ(s.scene.episodes().size(), 1u);
@@ -59,7 +60,7 @@ TEST(MendPolicyTest, ASimpleServoErrorGoesStraightToThePlanPatcher) {
 }
 
 TEST(MendPolicyTest, ALocationErrorIsComplexAndMoaFindsTheFingerOnTheRock) {
-  Scenario s("information", Policy::kMend);
+  Scenario s("information", "mend");
   const core::RunResult result = s.Run();
   ASSERT_GE(s.scene.episodes().size(), 1u);
   const RecoveryEpisode& episode = s.scene.episodes()[0];
@@ -81,7 +82,7 @@ TEST(MendPolicyTest, ALocationErrorIsComplexAndMoaFindsTheFingerOnTheRock) {
 
 TEST(MendPolicyTest, WithoutOutcomeModelsTheExplanationsPatchIsUsed) {
   const OutcomeModels none;
-  Scenario s("information", Policy::kMend, &none);
+  Scenario s("information", "mend", &none);
   const core::RunResult result = s.Run();
   ASSERT_GE(s.scene.episodes().size(), 1u);
   const RecoveryEpisode& episode = s.scene.episodes()[0];
@@ -94,7 +95,7 @@ TEST(MendPolicyTest, WithoutOutcomeModelsTheExplanationsPatchIsUsed) {
 }
 
 TEST(MoaPolicyTest, MoaAloneBuildsNoFailureTree) {
-  Scenario s("information", Policy::kMoa);
+  Scenario s("information", "moa");
   const core::RunResult result = s.Run();
   ASSERT_GE(s.scene.episodes().size(), 1u);
   const RecoveryEpisode& episode = s.scene.episodes()[0];
@@ -106,7 +107,7 @@ TEST(MoaPolicyTest, MoaAloneBuildsNoFailureTree) {
 }
 
 TEST(MoaPolicyTest, AnActionWithoutAModelAsksForHumanAid) {
-  Scenario s("constraint", Policy::kMoa);
+  Scenario s("constraint", "moa");
   const core::RunResult result = s.Run();
   EXPECT_EQ(StatusOf(result, s.scene.episodes()), TrialStatus::kHumanAid);
   ASSERT_EQ(s.scene.episodes().size(), 1u);

@@ -14,35 +14,36 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-TEST(PolicyTest, NamesParseBack) {
+TEST(PolicyTest, TheRegistryListsTheBuiltInsInRankOrder) {
   EXPECT_THAT(PolicyNames(), ElementsAre("none", "retry", "replan", "fra", "moa", "mend",
-                                         "moa-bayes", "mend-bayes"));
+                                         "moa-bayes", "mend-bayes", "retry-fra"));
   for (const std::string& name : PolicyNames()) {
-    ASSERT_TRUE(ParsePolicy(name).has_value()) << name;
-    EXPECT_EQ(PolicyName(*ParsePolicy(name)), name);
+    const PolicyEntry* entry = FindPolicy(name);
+    ASSERT_NE(entry, nullptr) << name;
+    EXPECT_EQ(entry->name, name);
+    EXPECT_FALSE(entry->help.empty()) << name;
+    EXPECT_NE(MakeRecoveryHandler(name), nullptr) << name;
   }
-  EXPECT_FALSE(ParsePolicy("FRA").has_value());
-  EXPECT_FALSE(ParsePolicy("MOA").has_value());
-  EXPECT_FALSE(ParsePolicy("RETRY").has_value());
-  EXPECT_FALSE(ParsePolicy("replanning").has_value());
-  EXPECT_EQ(ParsePolicy("retry"), Policy::kRetry);
-  EXPECT_EQ(ParsePolicy("replan"), Policy::kReplan);
+  EXPECT_EQ(FindPolicy("FRA"), nullptr);
+  EXPECT_EQ(FindPolicy("RETRY"), nullptr);
+  EXPECT_EQ(FindPolicy("replanning"), nullptr);
+  EXPECT_EQ(FindPolicy("oracle"), nullptr);  // the experiment layer's, told the truth
 }
 
-TEST(PolicyTest, NamesFollowTheDeclarationOrder) {
-  const Policy all[] = {Policy::kNone, Policy::kRetry, Policy::kReplan,   Policy::kFra,
-                        Policy::kMoa,  Policy::kMend,  Policy::kMoaBayes, Policy::kMendBayes};
-  const std::vector<std::string> names = PolicyNames();
-  ASSERT_EQ(names.size(), std::size(all));
-  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(PolicyName(all[i]), names[i]);
+TEST(PolicyTest, AnUnknownNameThrowsNamingIt) {
+  try {
+    MakeRecoveryHandler("mned");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown policy 'mned'");
+  }
+  EXPECT_FALSE(UsesOutcomeModels("mned"));
 }
 
 TEST(PolicyTest, OnlyTheMoaPoliciesUseTheOutcomeModels) {
-  EXPECT_EQ(PolicyName(Policy::kMoaBayes), "moa-bayes");
-  EXPECT_EQ(PolicyName(Policy::kMendBayes), "mend-bayes");
   for (const std::string& name : PolicyNames()) {
     const bool moa = name == "moa" || name == "mend" || name == "moa-bayes" || name == "mend-bayes";
-    EXPECT_EQ(UsesOutcomeModels(*ParsePolicy(name)), moa) << name;
+    EXPECT_EQ(UsesOutcomeModels(name), moa) << name;
   }
 }
 
@@ -50,29 +51,26 @@ TEST(PolicyTest, RetryAndReplanHandlersCarryTheirOptions) {
   PolicyOptions options;
   options.fra.max_patches = 5;
   options.retry_limit = 4;
-  const std::unique_ptr<RecordingRecoveryHandler> retry =
-      MakeRecoveryHandler(Policy::kRetry, options);
+  const std::unique_ptr<RecordingRecoveryHandler> retry = MakeRecoveryHandler("retry", options);
   const auto* retrying = dynamic_cast<const RetryRecoveryHandler*>(retry.get());
   ASSERT_NE(retrying, nullptr);
   EXPECT_EQ(retrying->retry_limit(), 4);
   EXPECT_EQ(PolicyOptions{}.retry_limit, 2);
-  const std::unique_ptr<RecordingRecoveryHandler> replan =
-      MakeRecoveryHandler(Policy::kReplan, options);
+  const std::unique_ptr<RecordingRecoveryHandler> replan = MakeRecoveryHandler("replan", options);
   EXPECT_NE(dynamic_cast<const ReplanRecoveryHandler*>(replan.get()), nullptr);
 }
 
 TEST(PolicyTest, FraHandlerCarriesTheBudget) {
   PolicyOptions options;
   options.fra.max_patches = 7;
-  const std::unique_ptr<RecordingRecoveryHandler> handler =
-      MakeRecoveryHandler(Policy::kFra, options);
+  const std::unique_ptr<RecordingRecoveryHandler> handler = MakeRecoveryHandler("fra", options);
   const auto* fra = dynamic_cast<const FraRecoveryHandler*>(handler.get());
   ASSERT_NE(fra, nullptr);
   EXPECT_EQ(fra->options().max_patches, 7);
 }
 
 TEST(PolicyTest, NoneAbortsAtTheFirstFailure) {
-  test::RecoveryScene scene(test::ShippedKnowledge(), Policy::kNone);
+  test::RecoveryScene scene(test::ShippedKnowledge(), "none");
   const test::ScenarioRequest request = test::SetUpScenario("operational", &scene);
   const core::RunResult result = scene.Run(request.plan, request.args);
   EXPECT_EQ(result.status, core::RunStatus::kAborted);

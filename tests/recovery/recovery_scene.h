@@ -27,7 +27,7 @@ inline constexpr double kMaxSeparation = 0.08;
 
 struct RecoveryScene {
   // The scene, run with `knowledge` (not owned) and a new handler for `policy`.
-  explicit RecoveryScene(const core::Knowledge& knowledge, Policy policy = Policy::kFra,
+  explicit RecoveryScene(const core::Knowledge& knowledge, std::string_view policy = "fra",
                          PolicyOptions options = {})
       : arm(&world, core::HandFrame{{0.3, -0.2, 0.3}, {0, 0, -1}, {0, 1, 0}}, kMaxSeparation,
             kMaxSeparation),

@@ -20,7 +20,7 @@ using Decision = RecoveryEpisode::Decision;
 // A scene playing scenario `name` under policy replan.
 struct Scenario {
   explicit Scenario(const std::string& name, PolicyOptions options = {})
-      : scene(test::ShippedKnowledge(), Policy::kReplan, options),
+      : scene(test::ShippedKnowledge(), "replan", options),
         request(test::SetUpScenario(name, &scene)) {}
   core::RunResult Run() { return scene.Run(request.plan, request.args); }
 

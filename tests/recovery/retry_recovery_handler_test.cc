@@ -25,7 +25,7 @@ PolicyOptions Options(int retry_limit, int max_patches) {
 // A scene playing scenario `name` under policy retry.
 struct Scenario {
   explicit Scenario(const std::string& name, PolicyOptions options = {})
-      : scene(test::ShippedKnowledge(), Policy::kRetry, options),
+      : scene(test::ShippedKnowledge(), "retry", options),
         request(test::SetUpScenario(name, &scene)) {}
   core::RunResult Run() { return scene.Run(request.plan, request.args); }
 

@@ -62,3 +62,16 @@ endfunction()
 mend_add_campaign_script_test(kill_resume_test 900)
 # discovery and campaign bytes for --jobs 1, 2 and 8
 mend_add_campaign_script_test(jobs_determinism_test 1200)
+# external policies (Python processes) and a registered C++ policy, through the binary; the
+# Python retry case runs the smoke campaign three times (heavy)
+mend_add_test(tools_external_policy_cli_test SOURCES external_policy_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json HEAVY "ExternalPolicyCampaign.PythonRetry*")
+target_include_directories(tools_external_policy_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tools_external_policy_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
+add_dependencies(tools_external_policy_cli_test mend)
+# every message of a small campaign under a recording Python policy, against schema/
+add_test(NAME tools_external_schema_check
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/external/schema_check_test.py
+                 $<TARGET_FILE:mend> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_external_schema_check PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "MEND_DATA_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")

@@ -71,9 +71,9 @@ TEST(OutcomeModelCliTest, AnUnknownPolicyListsTheBayesOnesAmongTheKnown) {
   const testing::CliResult result =
       RunMend("run --config " + kSmoke + " --trial 0 --policy mend-bays");
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("--policy mend-bays: unknown policy; expected one of none, "
-                                       "retry, replan, fra, moa, mend, moa-bayes, mend-bayes, "
-                                       "oracle"));
+  EXPECT_THAT(result.output, HasSubstr("--policy mend-bays: unknown policy 'mend-bays'; did you "
+                                       "mean 'mend-bayes'?; expected one of none, retry, replan, "
+                                       "fra, moa, mend, moa-bayes, mend-bayes, retry-fra, oracle"));
 }
 
 }  // namespace

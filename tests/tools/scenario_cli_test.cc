@@ -144,7 +144,8 @@ TEST(ScenarioCliMiscTest, BadInputIsExitTwoWithAHint) {
   auto policy = RunMend("scenario information --policy magic");
   EXPECT_EQ(policy.exit_code, 2);
   EXPECT_THAT(policy.output,
-              HasSubstr("--policy magic: unknown policy; expected one of none, retry, replan"));
+              HasSubstr("--policy magic: unknown policy 'magic'; expected one of none, retry, "
+                        "replan"));
 }
 
 }  // namespace

@@ -28,8 +28,9 @@ readonly -A kCampaignLayers=(
   [report]='io summary config core'
   [trial]='config io core recovery sim'
   [records]='trial config io core recovery sim'
+  [external]='records trial config io core recovery sim'
   [pictures]='io core recovery sim render'
-  [runner]='records pictures report summary trial config io core recovery sim render'
+  [runner]='external records pictures report summary trial config io core recovery sim render'
   [discovery]='runner records trial config io core recovery sim render'
   [learning]='discovery summary config core recovery'
 )

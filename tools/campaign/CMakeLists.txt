@@ -3,6 +3,7 @@
 #   io, config             read and write files; no MuJoCo, OpenCV or GL
 #   summary, report        statistics, summary.json and the HTML/SVG report, from files only
 #   trial, records         a sampled world run under a policy (sim/, recovery/), and its record
+#   external               external policies: a process over stdin/stdout JSON lines
 #   pictures               failure trees and snapshots (render/)
 #   runner                 campaigns on worker threads: files, resume, shards, merge
 #   discovery              outcome discovery on the runner
@@ -13,6 +14,7 @@ add_subdirectory(summary)
 add_subdirectory(report)
 add_subdirectory(trial)
 add_subdirectory(records)
+add_subdirectory(external)
 add_subdirectory(pictures)
 add_subdirectory(runner)
 add_subdirectory(discovery)

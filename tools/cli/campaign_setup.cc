@@ -14,9 +14,11 @@
 #include "sim/truth/task_score.h"
 #include "tools/campaign/config/config_schema.h"
 #include "tools/campaign/io/data_dir.h"
+#include "tools/campaign/trial/campaign_policies.h"
 #include "tools/campaign/trial/injection_targets.h"
 #include "tools/campaign/trial/outcome_models.h"
 #include "tools/campaign/trial/world_sampler.h"
+#include "tools/cli/policy_run_text.h"
 
 namespace mend::tools {
 
@@ -24,19 +26,14 @@ using campaign::UsageError;
 
 namespace {
 
-std::vector<std::string> SplitPolicies(const std::string& list) {
+std::vector<std::string> SplitPolicies(const std::string& list,
+                                       const campaign::CampaignConfig& config) {
   std::vector<std::string> out;
   std::stringstream in(list);
   std::string item;
   std::set<std::string> seen;
   while (std::getline(in, item, ',')) {
-    const std::vector<std::string>& names = campaign::PolicyNames();
-    if (std::find(names.begin(), names.end(), item) == names.end()) {
-      std::string known;
-      for (const std::string& p : names) known += (known.empty() ? "" : ", ") + p;
-      throw UsageError("--policy " + list + ": unknown policy '" + item + "'; expected one of " +
-                       known);
-    }
+    CheckCampaignPolicy(item, config, "--policy " + list + ": ");
     if (!seen.insert(item).second) throw UsageError("--policy " + list + ": '" + item + "' twice");
     out.push_back(item);
   }
@@ -72,7 +69,12 @@ campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
           : flags.config;
   std::vector<campaign::ConfigError> errors;
   std::optional<campaign::CampaignConfig> config = campaign::LoadCampaignConfig(path, &errors);
-  if (config) errors = campaign::CheckInjectionTargets(*config);
+  if (config) {
+    errors = campaign::CheckInjectionTargets(*config);
+    for (campaign::ConfigError& e : campaign::CheckCampaignPolicies(*config)) {
+      errors.push_back(std::move(e));
+    }
+  }
   if (!config || !errors.empty()) {
     if (errors.empty()) throw UsageError(path + ": not a campaign config");
     // printed as they are (no second "error:" prefix), the first kMaxPrintedDiagnostics
@@ -90,7 +92,7 @@ campaign::CampaignConfig LoadCampaign(const std::filesystem::path& data_dir,
     config->trials = *flags.trials;
   }
   if (flags.seed) config->seed = *flags.seed;
-  if (!flags.policies.empty()) config->policies = SplitPolicies(flags.policies);
+  if (!flags.policies.empty()) config->policies = SplitPolicies(flags.policies, *config);
   if (!flags.outcome_model.empty()) {
     std::error_code error;
     const std::filesystem::path full = std::filesystem::absolute(flags.outcome_model, error);

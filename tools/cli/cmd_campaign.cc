@@ -20,6 +20,7 @@
 #include "tools/cli/campaign_progress.h"
 #include "tools/cli/campaign_setup.h"
 #include "tools/cli/option_checks.h"
+#include "tools/cli/policy_run_text.h"
 
 namespace mend::tools {
 namespace {
@@ -181,9 +182,12 @@ void AddCampaignCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
       ->transform(IntegerIn(1, campaign::kMaxTrials));
   command->add_option("--seed", options->flags.seed, "Campaign seed (overrides the config)")
       ->transform(IntegerIn(0, kMaxSeed));
-  command->add_option("--policy", options->flags.policies,
-                      "Policies, comma-separated: none,retry,replan,fra,moa,mend,moa-bayes,"
-                      "mend-bayes,oracle (overrides the config)");
+  command->add_option(
+      "--policy", options->flags.policies,
+      "Policies, comma-separated (overrides the config): " + RegisteredPoliciesHelp() +
+          "; oracle (the upper bound, told the truth: scoring only); and the "
+          "config's external policies, [policies.NAME] "
+          "(tools/campaign/external/protocol.md)");
   command->add_option("--outcome-model", options->flags.outcome_model,
                       "An outcome-model file (e.g. written by `mend learn`) whose models replace "
                       "the shipped ones of their actions (overrides the config's "

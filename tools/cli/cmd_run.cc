@@ -4,9 +4,11 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "core/exec/trace_printer.h"
 #include "core/knowledge_loader.h"
+#include "tools/campaign/external/external_recovery_handler.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/data_dir.h"
 #include "tools/campaign/records/policy_run_json.h"
@@ -37,7 +39,22 @@ struct RunOptions {
   std::string config;         // a campaign config: run its trial `trial` (a replay)
   std::string outcome_model;  // --outcome-model FILE
   int trial = -1;
+  std::string policy_command;  // --policy-command "python3 my_policy.py": an external policy
+  double decision_timeout_s = 10;
 };
+
+// The external policy of --policy-command, named "external": its words split at spaces, run
+// in the current folder.
+campaign::ExternalPolicySpec CommandPolicy(const RunOptions& options) {
+  campaign::ExternalPolicySpec spec;
+  spec.name = "external";
+  std::istringstream words(options.policy_command);
+  for (std::string word; words >> word;) spec.command.push_back(word);
+  if (spec.command.empty()) throw campaign::UsageError("--policy-command: give the program to run");
+  spec.dir = std::filesystem::current_path().string();
+  spec.decision_timeout_s = options.decision_timeout_s;
+  return spec;
+}
 
 // The scene a plan runs in when --scene is not given: one with stations when it needs them.
 std::string DefaultScene(const RunOptions& options) {
@@ -86,13 +103,18 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
   flags.config = options.config;
   if (options.seed_given) flags.seed = options.seed;
   flags.outcome_model = options.outcome_model;
-  const campaign::CampaignConfig config = LoadCampaign(data_dir, flags);
+  campaign::CampaignConfig config = LoadCampaign(data_dir, flags);
+  std::string policy = options.policy;
+  if (!options.policy_command.empty()) {
+    config.external_policies.push_back(CommandPolicy(options));
+    policy = "external";
+  }
   if (options.trial >= config.trials) {
     throw campaign::UsageError("--trial " + std::to_string(options.trial) + ": the campaign has " +
                                std::to_string(config.trials) + " trials (0.." +
                                std::to_string(config.trials - 1) + ")");
   }
-  CheckCampaignPolicy(options.policy);
+  CheckCampaignPolicy(policy, config);
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   const recovery::OutcomeModels models = CampaignOutcomeModels(
@@ -100,7 +122,7 @@ int RunCampaignTrialCommand(const GlobalOptions& global, const RunOptions& optio
       options.outcome_model.empty() ? "campaign.outcome_model" : "--outcome-model");
   Watchers watch(options);
   const campaign::CampaignTrial trial =
-      campaign::RunCampaignTrial(config, options.trial, options.policy, data_dir.string(),
+      campaign::RunCampaignTrial(config, options.trial, policy, data_dir.string(),
                                  shipped.knowledge, &models, watch.observers, watch.hook);
   if (watch.video) watch.video->Finish();
   if (trial.run) std::cout << FormatPolicyRun(*trial.run);
@@ -122,7 +144,7 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   if (options.plan.empty())
     throw campaign::UsageError("run: give --plan NAME (or --config FILE --trial K)");
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
-  const recovery::Policy policy = PolicyFromFlag(options.policy);
+  if (options.policy_command.empty()) CheckRegisteredPolicy(options.policy);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   std::optional<core::Knowledge> knowledge = LoadKnowledge(data_dir, options);
   if (!knowledge) return kExitBadInput;
@@ -143,7 +165,7 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   Watchers watch(options);
   // the outcome models are checked against --kb, so only policies that use them load them
   std::optional<recovery::OutcomeModels> models;
-  if (recovery::UsesOutcomeModels(policy)) {
+  if (recovery::UsesOutcomeModels(options.policy) || !options.policy_command.empty()) {
     models = campaign::LoadOutcomeModels(data_dir.string(), *knowledge);
     if (!models) return kExitBadInput;
     if (!options.outcome_model.empty()) {
@@ -154,8 +176,27 @@ int RunPlan(const GlobalOptions& global, const RunOptions& options) {
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
   if (models) policy_options.outcome_models = &*models;
-  const campaign::PolicyRun run = campaign::RunWithPolicy(
-      config, *knowledge, policy, policy_options, watch.observers, watch.hook);
+  std::optional<campaign::PolicyRun> ran;
+  if (options.policy_command.empty()) {
+    ran = campaign::RunWithPolicy(config, *knowledge, options.policy, policy_options,
+                                  watch.observers, watch.hook);
+  } else {
+    const campaign::ExternalPolicySpec spec = CommandPolicy(options);
+    try {
+      ran = campaign::RunWithHandler(
+          config, *knowledge, spec.name,
+          [&] {
+            return campaign::MakeExternalHandler(spec, "", *knowledge, policy_options, 0,
+                                                 options.seed);
+          },
+          watch.observers, watch.hook);
+    } catch (const campaign::PolicyFault& fault) {
+      std::cerr << "mend run: " << fault.what()
+                << "\nstatus: " << (fault.timeout() ? "policy_timeout" : "policy_error") << "\n";
+      return kExitNotAchieved;
+    }
+  }
+  const campaign::PolicyRun& run = *ran;
   const sim::TrialResult& result = run.result;
   if (watch.video) watch.video->Finish();
   if (result.run.status == core::RunStatus::kBadInput) {
@@ -222,13 +263,24 @@ void AddRunCommand(CLI::App* app, const GlobalOptions* global, int* exit_code) {
   command
       ->add_option(
           "--policy", options->policy,
-          "Recovery policy: none, retry, replan, fra, moa, mend, moa-bayes or mend-bayes; with "
-          "--config also oracle, the upper bound told the truth (scoring only)")
+          "Recovery policy: " + RegisteredPoliciesHelp() +
+              "; with --config also oracle, the upper bound told the truth (scoring only), and "
+              "the config's [policies.NAME]")
       ->capture_default_str();
   command->add_option("--outcome-model", options->outcome_model,
                       "An outcome-model file (e.g. written by `mend learn`) whose models replace "
                       "the shipped ones of their actions (with --config: instead of the "
                       "config's campaign.outcome_model)");
+  command->add_option("--policy-command", options->policy_command,
+                      "Run the failures by an external policy instead: a program that speaks "
+                      "tools/campaign/external/protocol.md on stdin/stdout, e.g. \"python3 "
+                      "python/examples/retry.py\" (split at spaces, run in this folder; named "
+                      "'external')");
+  command
+      ->add_option("--decision-timeout", options->decision_timeout_s,
+                   "With --policy-command: the longest wait for any one reply (s)")
+      ->check(CLI::Range(0.001, 3600.0))
+      ->capture_default_str();
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")
       ->transform(IntegerIn(0, 100))
       ->capture_default_str();

@@ -40,7 +40,7 @@ const sim::Scenario& FindOrThrow(const std::string& name) {
 int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   const sim::Scenario& scenario = FindOrThrow(options.name);
   const std::string policy_name = options.policy.empty() ? scenario.policy : options.policy;
-  const recovery::Policy policy = PolicyFromFlag(policy_name);
+  CheckRegisteredPolicy(policy_name);
   if (!options.json.empty()) campaign::CheckOutputFile(options.json);
   if (!options.dot.empty()) campaign::CheckOutputFile(options.dot);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
@@ -56,7 +56,8 @@ int RunScenario(const GlobalOptions& global, const ScenarioOptions& options) {
   recovery::PolicyOptions policy_options;
   policy_options.fra.max_patches = options.budget;
   policy_options.outcome_models = &*models;
-  campaign::PolicyRun run = campaign::RunWithPolicy(config, *knowledge, policy, policy_options, {});
+  campaign::PolicyRun run =
+      campaign::RunWithPolicy(config, *knowledge, policy_name, policy_options, {});
   std::cout << FormatPolicyRun(run);
   if (!options.json.empty()) {
     nlohmann::json record = campaign::PolicyRunToJson(config, run);
@@ -91,8 +92,9 @@ void AddScenarioCommand(CLI::App* app, const GlobalOptions* global, int* exit_co
           names);
   command->add_option("NAME", options->name, "Scenario name")->required();
   command->add_option("--policy", options->policy,
-                      "Recovery policy: none, retry, replan, fra, moa or mend (default: fra "
-                      "for the failure-reason scenarios, mend for the moa-* ones)");
+                      "Recovery policy: " + RegisteredPoliciesHelp() +
+                          " (default: fra "
+                          "for the failure-reason scenarios, mend for the moa-* ones)");
   AddSeedOption(command, &options->seed,
                 "Seed of the rest of the world (the injected error dominates)");
   command->add_option("--budget", options->budget, "Recovery patches allowed per trial")

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 
+#include "core/suggest.h"
 #include "tools/campaign/config/config_schema.h"
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/pictures/failure_tree_files.h"
+#include "tools/campaign/trial/campaign_policies.h"
 #include "tools/cli/recovery_text.h"
 #include "tools/cli/trace_text.h"
 
@@ -13,24 +15,41 @@ namespace mend::tools {
 using campaign::PolicyRun;
 using campaign::UsageError;
 
-recovery::Policy PolicyFromFlag(const std::string& name) {
-  if (auto policy = recovery::ParsePolicy(name)) return *policy;
+namespace {
+
+[[noreturn]] void Unknown(const std::string& prefix, const std::string& name,
+                          const std::vector<std::string>& names) {
+  std::string known;
+  for (const std::string& p : names) known += (known.empty() ? "" : ", ") + p;
+  throw UsageError(prefix + "unknown policy '" + name + "'" + core::DidYouMean(name, names) +
+                   "; expected one of " + known);
+}
+
+}  // namespace
+
+void CheckRegisteredPolicy(const std::string& name) {
+  if (recovery::FindPolicy(name) != nullptr) return;
   if (name == campaign::kOraclePolicy) {
     throw UsageError(
         "--policy oracle: the upper bound is told a campaign trial's truth; run it "
         "with --config FILE --trial K");
   }
-  std::string known;
-  for (const std::string& p : recovery::PolicyNames()) known += (known.empty() ? "" : ", ") + p;
-  throw UsageError("--policy " + name + ": unknown policy; expected one of " + known);
+  Unknown("--policy " + name + ": ", name, recovery::PolicyNames());
 }
 
-void CheckCampaignPolicy(const std::string& name) {
-  const std::vector<std::string>& names = campaign::PolicyNames();
+void CheckCampaignPolicy(const std::string& name, const campaign::CampaignConfig& config,
+                         const std::string& prefix) {
+  const std::vector<std::string> names = campaign::CampaignPolicyNames(config);
   if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  std::string known;
-  for (const std::string& p : names) known += (known.empty() ? "" : ", ") + p;
-  throw UsageError("--policy " + name + ": unknown policy; expected one of " + known);
+  Unknown(prefix.empty() ? "--policy " + name + ": " : prefix, name, names);
+}
+
+std::string RegisteredPoliciesHelp() {
+  std::string text;
+  for (const recovery::PolicyEntry* entry : recovery::RegisteredPolicies()) {
+    text += (text.empty() ? "" : "; ") + entry->name + " (" + entry->help + ")";
+  }
+  return text;
 }
 
 std::string FormatPolicyRun(const PolicyRun& run) {

@@ -6,16 +6,24 @@
 #include <string>
 #include <vector>
 
+#include "tools/campaign/config/campaign_config.h"
 #include "tools/campaign/trial/policy_run.h"
 
 namespace mend::tools {
 
-// The policy named `name`; throws campaign::UsageError listing the policies when there is none.
-recovery::Policy PolicyFromFlag(const std::string& name);
+// Checks that `name` is a registered policy (recovery/policy.h); throws campaign::UsageError
+// with "did you mean" and the list when it is not (and for oracle, which needs a campaign
+// trial's truth).
+void CheckRegisteredPolicy(const std::string& name);
 
-// Checks that `name` is a campaign's policy (campaign::PolicyNames: recovery's and oracle);
-// throws campaign::UsageError listing them when it is not.
-void CheckCampaignPolicy(const std::string& name);
+// Checks that `name` is a policy of campaigns of `config` (registered, oracle, or one of its
+// [policies.NAME]); throws campaign::UsageError starting with `prefix` ("--policy NAME: " when
+// empty), with "did you mean" and the list, when it is not.
+void CheckCampaignPolicy(const std::string& name, const campaign::CampaignConfig& config,
+                         const std::string& prefix = "");
+
+// The registered policies for --help: "none (abort at the first failure ...), retry (...)".
+std::string RegisteredPoliciesHelp();
 
 // The final trace, every recovery episode, MEND's report, the status and ground truth.
 std::string FormatPolicyRun(const campaign::PolicyRun& run);

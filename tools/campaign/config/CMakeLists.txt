@@ -6,6 +6,7 @@ add_library(mend_campaign_config
   config_reader.cc
   config_schema.cc
   distribution.cc
+  external_policies.cc
   servo_reader.cc
   toml_shape.cc
 )

@@ -9,6 +9,7 @@
 #include "core/text_file.h"
 #include "tools/campaign/config/config_reader.h"
 #include "tools/campaign/config/config_schema.h"
+#include "tools/campaign/config/external_policies.h"
 #include "tools/campaign/config/servo_reader.h"
 #include "tools/campaign/config/toml_shape.h"
 
@@ -16,8 +17,9 @@ namespace mend::campaign {
 namespace {
 
 constexpr double kGroupTolerance = 1e-9;
-const std::vector<std::string> kSections = {
-    "campaign", "task", "rock", "camera", "potentiometer", "servo", "clutter", "noise", "sweep"};
+const std::vector<std::string> kSections = {"campaign",      "task",    "rock",    "camera",
+                                            "potentiometer", "servo",   "clutter", "noise",
+                                            "sweep",         "policies"};
 const std::vector<std::string> kPlans = {"PICKUP", "COLLECT"};
 
 template <typename T, typename U>
@@ -87,7 +89,7 @@ void ReadPolicies(ConfigReader& r, const toml::table& t, CampaignConfig* c) {
       continue;
     }
     const std::string name = element.as_string()->get();
-    if (!KnownName(r, element, element_key, "policy", name, PolicyNames())) continue;
+    r.Record(element_key, element);  // the names are checked later (trial/campaign_policies.h)
     if (std::find(policies.begin(), policies.end(), name) != policies.end()) {
       r.Error(element, element_key, "policy '" + name + "' is listed twice");
       continue;
@@ -261,6 +263,7 @@ std::optional<CampaignConfig> ParseCampaignConfig(const std::string& text, const
   config.path = path;
   ConfigReader r(path, errors, &config.key_lines);
   r.CheckKeys(root, "", kSections, "a campaign config");
+  ReadExternalPolicies(r, root, &config);  // first: [campaign] policies may name them
   if (const toml::table* t = Section(r, root, "campaign")) ReadCampaign(r, *t, &config);
   if (const toml::table* t = Section(r, root, "task")) ReadTask(r, *t, &config);
   if (const toml::table* t = Section(r, root, "rock")) ReadRock(r, *t, &config);

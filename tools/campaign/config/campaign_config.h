@@ -54,6 +54,16 @@ struct Sweep {
   std::vector<double> values;
 };
 
+// An external policy of `[policies.NAME]` (external_policies.h): a program mend starts and
+// talks to over stdin/stdout, one JSON object per line.
+struct ExternalPolicySpec {
+  std::string name;
+  std::vector<std::string> command;  // argv; command[0] is looked up on PATH
+  std::string dir;                   // its working directory, absolute
+  double decision_timeout_s = 10;    // the longest mend waits for any one reply
+  int line = 0;                      // where [policies.NAME] is
+};
+
 // The most trials a campaign (or `mend discover`) runs.
 inline constexpr int kMaxTrials = 10'000'000;
 
@@ -78,6 +88,9 @@ struct CampaignConfig {
   // ones of their actions; written relative to the config file's folder, held absolute; empty:
   // the shipped models.
   std::string outcome_model;
+
+  // [policies.NAME], in file order
+  std::vector<ExternalPolicySpec> external_policies;
 
   // [task]
   std::string plan = "PICKUP";  // PICKUP or COLLECT

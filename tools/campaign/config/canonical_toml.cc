@@ -119,6 +119,18 @@ void WriteInjection(const ServoInjection& injection, std::ostringstream& out) {
   out << (first ? "}" : " }") << "\n";
 }
 
+// The `[policies.NAME]` tables, with their folder absolute.
+void WriteExternalPolicies(const CampaignConfig& c, std::ostringstream& out) {
+  for (const ExternalPolicySpec& spec : c.external_policies) {
+    out << "\n[policies." << spec.name << "]\ncommand = [";
+    for (std::size_t i = 0; i < spec.command.size(); ++i) {
+      out << (i > 0 ? ", " : "") << Quote(spec.command[i]);
+    }
+    out << "]\ndir = " << Quote(spec.dir)
+        << "\ndecision_timeout_s = " << Float(spec.decision_timeout_s) << "\n";
+  }
+}
+
 }  // namespace
 
 std::string CanonicalToml(const CampaignConfig& c) {
@@ -168,6 +180,7 @@ std::string CanonicalToml(const CampaignConfig& c) {
     }
     out << "]\n";
   }
+  WriteExternalPolicies(c, out);
   return out.str();
 }
 

@@ -80,12 +80,6 @@ const std::vector<std::string>& PotChannelNames() {
   return names;
 }
 
-const std::vector<std::string>& PolicyNames() {
-  static const std::vector<std::string> names = {"none", "retry",     "replan",     "fra",   "moa",
-                                                 "mend", "moa-bayes", "mend-bayes", "oracle"};
-  return names;
-}
-
 const std::vector<DistributionField>& DistributionFields() {
   static const std::vector<DistributionField> fields = MakeFields();
   return fields;

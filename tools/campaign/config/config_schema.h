@@ -15,9 +15,6 @@ namespace mend::campaign {
 const std::vector<std::string>& ArmJointNames();
 // The arm joints, then finger_left finger_right.
 const std::vector<std::string>& PotChannelNames();
-// A campaign's policies: none retry replan fra moa mend (recovery/policy.h) and oracle, the
-// upper bound told the truth (tools/campaign/trial/oracle_recovery_handler.h).
-const std::vector<std::string>& PolicyNames();
 
 // One distribution of a config: `section`.`name`, and what its draws may be.
 struct DistributionField {

@@ -93,8 +93,7 @@ void VisionCounter::OnEvent(const core::TraceEvent& event) {
 }
 
 json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_calls) {
-  json record =
-      Head(sample, run.policy, run.result.fired_injections);
+  json record = Head(sample, run.policy, run.result.fired_injections);
   const bool believed = run.result.run.status == core::RunStatus::kAchieved;
   const bool success = run.result.score.scored && run.result.score.success;
   record["status"] = run.result.fault.empty() ? std::string(recovery::TrialStatusName(run.status))
@@ -111,13 +110,19 @@ json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_cal
   for (size_t i = 0; i < run.episodes.size(); ++i) failures.push_back(FailureJson(sample, run, i));
   record["failures"] = failures;
   record["verdict"] = run.result.score.verdict;
-  if (!run.result.fault.empty()) record["error"] = run.result.fault;
+  if (!run.result.fault.empty()) {
+    record["error"] = run.result.fault;
+  } else if (run.status == recovery::TrialStatus::kPolicyError ||
+             run.status == recovery::TrialStatus::kPolicyTimeout) {
+    record["error"] = run.episodes.back().why;  // the policy's fault, as its episode says
+  }
   return record;
 }
 
-json ErrorRecord(const WorldSample& sample, const std::string& policy, const std::string& what) {
+json ErrorRecord(const WorldSample& sample, const std::string& policy, const std::string& what,
+                 const std::string& status) {
   json record = Head(sample, policy, {});  // nothing ran: nothing was applied
-  record["status"] = "sim_error";
+  record["status"] = status;
   record["success"] = false;
   record["believed_success"] = false;
   record["false_success"] = false;

@@ -31,9 +31,10 @@ class VisionCounter : public core::ExecutiveObserver {
 // (status timeout).
 nlohmann::json TrialRecord(const WorldSample& sample, const PolicyRun& run, int vision_calls);
 
-// The record of a trial that could not run: status sim_error with `what`.
+// The record of a trial that could not run: `status` (sim_error, or policy_error and
+// policy_timeout for an external policy that could not be started or reset) with `what`.
 nlohmann::json ErrorRecord(const WorldSample& sample, const std::string& policy,
-                           const std::string& what);
+                           const std::string& what, const std::string& status = "sim_error");
 
 }  // namespace mend::campaign
 

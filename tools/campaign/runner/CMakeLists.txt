@@ -11,6 +11,7 @@ add_library(mend_campaign_runner
   provenance.cc
 )
 target_include_directories(mend_campaign_runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mend_campaign_runner PUBLIC mend_campaign_records mend_campaign_pictures
+target_link_libraries(mend_campaign_runner PUBLIC mend_campaign_records mend_campaign_external
+                      mend_campaign_pictures
                       mend_campaign_report mend_campaign_summary mend_campaign_io)
 target_compile_definitions(mend_campaign_runner PRIVATE MEND_VERSION="${PROJECT_VERSION}")

@@ -4,12 +4,12 @@
 #include <map>
 
 #include "render/image_io.h"
+#include "tools/campaign/external/policy_connection.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/json_lines.h"
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/pictures/failure_tree_files.h"
 #include "tools/campaign/pictures/outcome_pictures.h"
-#include "tools/campaign/trial/true_causes.h"
 #include "tools/campaign/report/report.h"
 #include "tools/campaign/runner/campaign_dir.h"
 #include "tools/campaign/runner/campaign_files.h"
@@ -17,6 +17,7 @@
 #include "tools/campaign/runner/indexed_runner.h"
 #include "tools/campaign/runner/provenance.h"
 #include "tools/campaign/summary/campaign_summary.h"
+#include "tools/campaign/trial/true_causes.h"
 
 namespace mend::campaign {
 namespace {
@@ -99,27 +100,28 @@ void RunReplays(const CampaignConfig& config, const FinishOptions& options,
                 const std::vector<Replay>& replays) {
   json index = json::array();
   std::vector<json> entries(replays.size());
-  RunIndexed(
-      static_cast<int>(replays.size()), ClampJobs(options.jobs, int(replays.size())), [&](int i) {
-        const Replay& replay = replays[i];
-        SnapshotAtFailure snapshot(replay.node);
-        std::vector<core::ExecutiveObserver*> observers;
-        if (!replay.tree) observers.push_back(&snapshot);
-        const sim::StepHook hook = [&](sim::World& world) { snapshot.SetWorld(&world); };
-        CampaignTrial trial =
-            RunCampaignTrial(config, replay.trial, replay.policy, options.data_dir, knowledge,
-                             models, observers, replay.tree ? sim::StepHook() : hook);
-        if (!trial.run) return;
-        if (replay.tree) {
-          WriteTree(*trial.run, replay, options.dir);
-        } else if (snapshot.taken()) {
-          const std::string base = options.dir + "/snapshots/" + replay.name;
-          render::WritePngAtomic(base + "-overview.png", snapshot.pictures().overview);
-          render::WritePngAtomic(base + "-closeup.png", snapshot.pictures().closeup);
-          entries[i] = {
-              {"outcome", replay.name}, {"trial", replay.trial}, {"policy", replay.policy}};
-        }
-      });
+  RunIndexed(static_cast<int>(replays.size()), ClampJobs(options.jobs, int(replays.size())),
+             [&](int i) {
+               const Replay& replay = replays[i];
+               SnapshotAtFailure snapshot(replay.node);
+               std::vector<core::ExecutiveObserver*> observers;
+               if (!replay.tree) observers.push_back(&snapshot);
+               const sim::StepHook hook = [&](sim::World& world) { snapshot.SetWorld(&world); };
+               CampaignTrial trial = RunCampaignTrial(
+                   config, replay.trial, replay.policy, options.data_dir, knowledge, models,
+                   observers, replay.tree ? sim::StepHook() : hook, options.dir + "/policies");
+               if (!trial.run) return;
+               if (replay.tree) {
+                 WriteTree(*trial.run, replay, options.dir);
+               } else if (snapshot.taken()) {
+                 const std::string base = options.dir + "/snapshots/" + replay.name;
+                 render::WritePngAtomic(base + "-overview.png", snapshot.pictures().overview);
+                 render::WritePngAtomic(base + "-closeup.png", snapshot.pictures().closeup);
+                 entries[i] = {
+                     {"outcome", replay.name}, {"trial", replay.trial}, {"policy", replay.policy}};
+               }
+             });
+  CloseThreadConnections();  // the external policies this thread replayed (--jobs 1)
   for (json& entry : entries) {
     if (!entry.is_null()) index.push_back(std::move(entry));
   }

@@ -1,9 +1,11 @@
 #include "tools/campaign/runner/campaign_runner.h"
 
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <mutex>
 
+#include "tools/campaign/external/policy_connection.h"
 #include "tools/campaign/runner/campaign_files.h"
 #include "tools/campaign/runner/campaign_trial.h"
 #include "tools/campaign/runner/indexed_runner.h"
@@ -73,14 +75,17 @@ CampaignRunResult RunCampaign(const CampaignConfig& config, const CampaignRunOpt
   const int first = progress.done;
   const int remaining = progress.total - first;
   const int workers = ClampJobs(options.jobs, remaining);
+  // the external policies' stderr: DIR/policies/NAME.stderr.log
+  const std::string policy_logs = options.out_dir + "/policies";
+  if (!config.external_policies.empty()) std::filesystem::create_directories(policy_logs);
   if (options.started) options.started(workers);
   RunIndexed(
       remaining, workers,
       [&](int k) {
         const WorkItem item = items.At(first + k);
         const Clock::time_point t0 = Clock::now();
-        CampaignTrial trial =
-            RunCampaignTrial(config, item.trial, item.policy, options.data_dir, knowledge, models);
+        CampaignTrial trial = RunCampaignTrial(config, item.trial, item.policy, options.data_dir,
+                                               knowledge, models, {}, {}, policy_logs);
         const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(mutex);
         progress.done += ordered.Offer(first + k, std::move(trial.record), wall);
@@ -89,6 +94,7 @@ CampaignRunResult RunCampaign(const CampaignConfig& config, const CampaignRunOpt
         if (options.progress) options.progress(progress);
       },
       options.stop);
+  CloseThreadConnections();  // the external policies this thread ran (--jobs 1)
   CampaignRunResult result;
   result.total = progress.total;
   result.written = progress.done - progress.resumed;

@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "tools/campaign/config/distribution.h"
+#include "tools/campaign/config/external_policies.h"
+#include "tools/campaign/external/external_recovery_handler.h"
 #include "tools/campaign/records/trial_record.h"
 #include "tools/campaign/trial/world_sampler.h"
 
@@ -43,7 +45,7 @@ CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const st
                                const std::string& data_dir, const core::Knowledge& knowledge,
                                const recovery::OutcomeModels* models,
                                const std::vector<core::ExecutiveObserver*>& observers,
-                               const sim::StepHook& step_hook) {
+                               const sim::StepHook& step_hook, const std::string& policy_logs) {
   const WorldSample sample = SampleWorld(config, trial);
   CampaignTrial out;
   try {
@@ -54,9 +56,22 @@ CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const st
     VisionCounter vision;
     std::vector<core::ExecutiveObserver*> all = observers;
     all.push_back(&vision);
-    out.run = RunWithPolicy(TrialConfigFor(config, sample, data_dir), knowledge, policy, options,
-                            sample, all, WithLimits(config, step_hook));
+    const sim::TrialConfig trial_config = TrialConfigFor(config, sample, data_dir);
+    if (const ExternalPolicySpec* spec = FindExternalPolicy(config, policy)) {
+      const std::string log = policy_logs.empty() ? "" : policy_logs + "/" + policy + ".stderr.log";
+      out.run = RunWithHandler(
+          trial_config, knowledge, policy,
+          [&] { return MakeExternalHandler(*spec, log, knowledge, options, trial, sample.seed); },
+          all, WithLimits(config, step_hook));
+    } else {
+      out.run = RunWithPolicy(trial_config, knowledge, policy, options, sample, all,
+                              WithLimits(config, step_hook));
+    }
     out.record = TrialRecord(sample, *out.run, vision.calls());
+  } catch (const PolicyFault& fault) {  // the policy could not be started or reset
+    out.run.reset();
+    out.record = ErrorRecord(sample, policy, fault.what(),
+                             fault.timeout() ? "policy_timeout" : "policy_error");
   } catch (const std::exception& e) {
     out.run.reset();
     out.record = ErrorRecord(sample, policy, e.what());

@@ -25,12 +25,16 @@ struct CampaignTrial {
 // the outcome models (for moa and mend). `observers` and `step_hook` watch it (--trace,
 // --video, snapshots) without changing it. A simulation fault or an exception of the trial is
 // a sim_error record, never an exception; a trial past config.trial_sim_limit_s of simulated
-// time or config.trial_wall_limit_s of wall time is stopped and recorded as "timeout".
+// time or config.trial_wall_limit_s of wall time is stopped and recorded as "timeout". An
+// external policy of the config (`[policies.NAME]`) runs on this thread's process for it, its
+// stderr appended to `policy_logs`/NAME.stderr.log (empty: mend's stderr); its faults are
+// records with status policy_error or policy_timeout.
 CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const std::string& policy,
                                const std::string& data_dir, const core::Knowledge& knowledge,
                                const recovery::OutcomeModels* models,
                                const std::vector<core::ExecutiveObserver*>& observers = {},
-                               const sim::StepHook& step_hook = {});
+                               const sim::StepHook& step_hook = {},
+                               const std::string& policy_logs = "");
 
 }  // namespace mend::campaign
 

@@ -16,11 +16,11 @@ struct TrialTruth {
   const recovery::RecordingRecoveryHandler* handler = nullptr;
 };
 
-using HandlerFactory =
+using TruthHandlerFactory =
     std::function<std::unique_ptr<recovery::RecordingRecoveryHandler>(const TrialTruth&)>;
 
 PolicyRun Run(const sim::TrialConfig& config, const core::Knowledge& knowledge,
-              const std::string& policy, const HandlerFactory& make,
+              const std::string& policy, const TruthHandlerFactory& make,
               const std::vector<core::ExecutiveObserver*>& observers,
               const sim::StepHook& step_hook) {
   TrialTruth seen;
@@ -73,13 +73,24 @@ OracleTruth TruthNow(const WorldSample& sample, const sim::OutcomeTruth& truth,
 }  // namespace
 
 PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,
-                        recovery::Policy policy, const recovery::PolicyOptions& options,
+                        const std::string& policy, const recovery::PolicyOptions& options,
                         const std::vector<core::ExecutiveObserver*>& observers,
                         const sim::StepHook& step_hook) {
+  if (recovery::FindPolicy(policy) == nullptr) {
+    throw std::invalid_argument("unknown policy '" + policy + "'");
+  }
   return Run(
-      config, knowledge, std::string(recovery::PolicyName(policy)),
+      config, knowledge, policy,
       [&](const TrialTruth&) { return recovery::MakeRecoveryHandler(policy, options); }, observers,
       step_hook);
+}
+
+PolicyRun RunWithHandler(const sim::TrialConfig& config, const core::Knowledge& knowledge,
+                         const std::string& name, const HandlerFactory& make,
+                         const std::vector<core::ExecutiveObserver*>& observers,
+                         const sim::StepHook& step_hook) {
+  return Run(
+      config, knowledge, name, [&](const TrialTruth&) { return make(); }, observers, step_hook);
 }
 
 PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,
@@ -88,9 +99,7 @@ PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& k
                         const std::vector<core::ExecutiveObserver*>& observers,
                         const sim::StepHook& step_hook) {
   if (policy != kOraclePolicy) {
-    const std::optional<recovery::Policy> parsed = recovery::ParsePolicy(policy);
-    if (!parsed) throw std::invalid_argument("unknown policy '" + policy + "'");
-    return RunWithPolicy(config, knowledge, *parsed, options, observers, step_hook);
+    return RunWithPolicy(config, knowledge, policy, options, observers, step_hook);
   }
   return Run(
       config, knowledge, policy,

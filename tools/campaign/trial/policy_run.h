@@ -3,6 +3,8 @@
 #ifndef MEND_TOOLS_CAMPAIGN_TRIAL_POLICY_RUN_H_
 #define MEND_TOOLS_CAMPAIGN_TRIAL_POLICY_RUN_H_
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +21,7 @@ inline constexpr const char* kOraclePolicy = "oracle";
 
 // A trial run under a policy: what MEND did, and the truth kept beside it for scoring.
 struct PolicyRun {
-  std::string policy = "fra";  // recovery::PolicyName, or kOraclePolicy
+  std::string policy = "fra";  // a registered policy, kOraclePolicy or an external one
   sim::TrialResult result;
   std::vector<recovery::RecoveryEpisode> episodes;
   recovery::TrialStatus status = recovery::TrialStatus::kAborted;
@@ -27,13 +29,22 @@ struct PolicyRun {
   std::vector<sim::FailureFacts> failure_facts;  // physics at each failure (scoring only)
 };
 
-// Runs `config` with a fresh handler for `policy`.
+// Runs `config` with a fresh handler for the registered policy `policy` (recovery/policy.h).
+// Throws std::invalid_argument for a name not registered.
 PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,
-                        recovery::Policy policy, const recovery::PolicyOptions& options,
+                        const std::string& policy, const recovery::PolicyOptions& options,
                         const std::vector<core::ExecutiveObserver*>& observers,
                         const sim::StepHook& step_hook = {});
 
-// The same for a campaign's trial: `policy` is a recovery policy's name or kOraclePolicy, whose
+// Runs `config` with the handler `make` returns, recorded as policy `name` (an external
+// policy's, tools/campaign/external/).
+using HandlerFactory = std::function<std::unique_ptr<recovery::RecordingRecoveryHandler>()>;
+PolicyRun RunWithHandler(const sim::TrialConfig& config, const core::Knowledge& knowledge,
+                         const std::string& name, const HandlerFactory& make,
+                         const std::vector<core::ExecutiveObserver*>& observers,
+                         const sim::StepHook& step_hook = {});
+
+// The same for a campaign's trial: `policy` is a registered policy's name or kOraclePolicy, whose
 // truth at each failure comes from `sample` (the world the trial drew) and physics. Throws
 // std::invalid_argument for another name.
 PolicyRun RunWithPolicy(const sim::TrialConfig& config, const core::Knowledge& knowledge,

@@ -4,3 +4,4 @@ mend_add_test(tools_config_schema_test SOURCES config_schema_test.cc LIBS mend_c
 mend_add_test(tools_servo_reader_test SOURCES servo_reader_test.cc LIBS mend_campaign_config)
 mend_add_test(tools_canonical_toml_test SOURCES canonical_toml_test.cc LIBS mend_campaign_config)
 mend_add_test(tools_distribution_test SOURCES distribution_test.cc LIBS mend_campaign_config)
+mend_add_test(tools_external_policies_test SOURCES external_policies_test.cc LIBS mend_campaign_config)

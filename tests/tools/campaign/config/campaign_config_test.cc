@@ -222,15 +222,11 @@ TEST(CampaignConfigErrorTest, IntegersOutOfRange) {
 }
 
 TEST(CampaignConfigErrorTest, BadPoliciesAndTask) {
+  // the names themselves are checked after parsing (trial/campaign_policies.h)
   EXPECT_THAT(Errors("[campaign]\npolicies = [\"none\", \"mnd\", 3, \"none\", \"perfect\"]\n"),
-              ElementsAre("t.toml:2: error: campaign.policies[1]: unknown policy 'mnd'; did you "
-                          "mean 'mend'?",
-                          "t.toml:2: error: campaign.policies[2]: expected a policy name, got an "
+              ElementsAre("t.toml:2: error: campaign.policies[2]: expected a policy name, got an "
                           "integer",
-                          "t.toml:2: error: campaign.policies[3]: policy 'none' is listed twice",
-                          "t.toml:2: error: campaign.policies[4]: unknown policy 'perfect'; "
-                          "expected one of none, retry, replan, fra, moa, mend, moa-bayes, "
-                          "mend-bayes, oracle"));
+                          "t.toml:2: error: campaign.policies[3]: policy 'none' is listed twice"));
   EXPECT_THAT(Errors("[campaign]\npolicies = []\n"),
               ElementsAre("t.toml:2: error: campaign.policies: needs at least one policy"));
   EXPECT_THAT(Errors("[task]\nplan = \"PIKCUP\"\nrock = \"\"\n"),

@@ -1,2 +1,3 @@
 mend_add_test(tools_world_sampler_test SOURCES world_sampler_test.cc LIBS mend_campaign_trial)
 mend_add_test(tools_true_causes_test SOURCES true_causes_test.cc LIBS mend_campaign_trial)
+mend_add_test(tools_campaign_policies_test SOURCES campaign_policies_test.cc LIBS mend_campaign_trial)

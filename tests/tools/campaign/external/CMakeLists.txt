@@ -1,0 +1,1 @@
+mend_add_test(policy_process_test SOURCES policy_process_test.cc LIBS mend_campaign_external)
