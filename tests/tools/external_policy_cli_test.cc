@@ -76,16 +76,38 @@ TEST(ExternalPolicyCampaign, PythonRetryEqualsTheBuiltInRetryForAnyJobs) {
   EXPECT_EQ(pair["difference"].get<double>(), 0.0) << pair.dump();
   EXPECT_EQ(pair["a_only"].get<int>() + pair["b_only"].get<int>(), 0) << pair.dump();
 
-  const testing::CliResult one =
-      RunMend("campaign --config " + kSmoke + " --policy py-retry --trials 30 --jobs 1 --out " +
-              (dir / "one").string());
-  ASSERT_EQ(one.exit_code, 0) << one.output;
-  const testing::CliResult four =
-      RunMend("campaign --config " + kSmoke + " --policy py-retry --trials 30 --jobs 4 --out " +
-              (dir / "four").string());
-  ASSERT_EQ(four.exit_code, 0) << four.output;
-  EXPECT_EQ(ReadFile((dir / "one" / "results.jsonl").string()),
-            ReadFile((dir / "four" / "results.jsonl").string()));
+  // the same bytes for one worker, two, and more workers than cores
+  std::string first;
+  for (const char* jobs : {"1", "2", "4"}) {
+    const fs::path out = dir / (std::string("jobs") + jobs);
+    const testing::CliResult run = RunMend("campaign --config " + kSmoke +
+                                           " --policy py-retry --trials 30 --jobs " + jobs +
+                                           " --no-pictures --out " + out.string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::string results = ReadFile((out / "results.jsonl").string());
+    ASSERT_EQ(Lines(results), 30);
+    if (first.empty()) first = results;
+    EXPECT_EQ(results, first) << "--jobs " << jobs;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ExternalPolicyCampaign, ShardsMergedEqualTheWholeRun) {
+  const fs::path dir = testing::FreshTempDir("py_shards");
+  const std::string flags =
+      "campaign --config " + kSmoke + " --policy retry,py-retry --trials 8 --jobs 2 --no-pictures";
+  ASSERT_EQ(RunMend(flags + " --out " + (dir / "whole").string()).exit_code, 0);
+  for (const char* shard : {"0", "1"}) {
+    const testing::CliResult run = RunMend(flags + " --shard " + shard + "/2 --out " +
+                                           (dir / (std::string("shard") + shard)).string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  const testing::CliResult merged =
+      RunMend("campaign --merge " + (dir / "shard0").string() + " " + (dir / "shard1").string() +
+              " --no-pictures --out " + (dir / "merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_EQ(ReadFile((dir / "merged" / "results.jsonl").string()),
+            ReadFile((dir / "whole" / "results.jsonl").string()));
   fs::remove_all(dir);
 }
 

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Kills a running campaign with SIGKILL at five random moments, resuming it each time, and checks
 # that the final results.jsonl and summary.json equal those of an uninterrupted run, byte for
-# byte. The moments are drawn from SEED, so that a failure can be replayed.
+# byte. The moments are drawn from SEED, so that a failure can be replayed. The external policy
+# py-retry (a Python process per worker) is among the policies: a kill leaves it reading EOF.
 #
 #   kill_resume_test.sh MEND CONFIG WORKDIR [SEED]
 set -euo pipefail
 
 mend=$1 config=$2 work=$3 seed=${4:-12}
-flags=(campaign --config "$config" --trials 10 --policy none,fra,mend --jobs 2 --no-pictures)
+flags=(campaign --config "$config" --trials 10 --policy none,fra,mend,py-retry --jobs 2 --no-pictures)
 rm -rf "$work"
 mkdir -p "$work"
 

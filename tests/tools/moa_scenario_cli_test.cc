@@ -147,9 +147,9 @@ TEST(MoaScenarioCliMiscTest, PolicyFraOnAMoaScenarioRelocatesInstead) {
 TEST(MoaScenarioCliMiscTest, UnknownPolicyListsThemAll) {
   auto result = RunMend("scenario moa-in-grasp --policy replanning");
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_THAT(result.output, HasSubstr("--policy replanning: unknown policy 'replanning'; did you "
-                                       "mean 'replan'?; expected one of none, retry, replan, fra, "
-                                       "moa, mend, moa-bayes, mend-bayes, retry-fra"));
+  EXPECT_THAT(result.output, HasSubstr("--policy replanning: unknown policy 'replanning'; expected "
+                                       "one of none, retry, replan, fra, moa, mend, moa-bayes, "
+                                       "mend-bayes, retry-fra"));
 }
 
 }  // namespace

@@ -278,8 +278,9 @@ std::string SummaryTable(const json& summary) {
     text += line;
   }
   for (const auto& [name, pair] : summary["paired"].items()) {
-    const bool shown = pair["b"] == "none" || pair["a"] == "mend" ||
-                       (pair["a"] == "oracle" && pair["b"] == "mend");
+    // against the floor, and mend against the rest and the rest against mend (a policy of
+    // one's own listed after mend, an external one say, is read against it)
+    const bool shown = pair["b"] == "none" || pair["a"] == "mend" || pair["b"] == "mend";
     if (!shown) continue;
     std::snprintf(line, sizeof line,
                   "%-16s difference %+6.1f%% [%+6.1f%%, %+6.1f%%], McNemar p %.3g\n", name.c_str(),
