@@ -62,10 +62,12 @@ endfunction()
 mend_add_campaign_script_test(kill_resume_test 900)
 # discovery and campaign bytes for --jobs 1, 2 and 8
 mend_add_campaign_script_test(jobs_determinism_test 1200)
-# external policies (Python processes) and a registered C++ policy, through the binary; the
-# Python retry case runs the smoke campaign three times (heavy)
+# external policies (Python processes) and a registered C++ policy, through the binary. Heavy:
+# the whole campaigns, and the faults but three (the sanitizer run keeps not-json, exit and a
+# bad handshake, with the config errors and `mend run --policy-command`)
 mend_add_test(tools_external_policy_cli_test SOURCES external_policy_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json HEAVY "ExternalPolicyCampaign.PythonRetry*")
+  LIBS nlohmann_json::nlohmann_json
+  HEAVY "ExternalPolicyCampaign.*:RegisteredPolicy.*:*/unknown_verb:*/unknown_key:*/unknown_action:*/wrong_arity:*/unknown_test:*/bad_explanation:*/bad_outcome:*/slow:*/crash:*/huge_line:*/exit_hello")
 target_include_directories(tools_external_policy_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tools_external_policy_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
 add_dependencies(tools_external_policy_cli_test mend)

@@ -80,9 +80,9 @@ TEST(ExternalPolicyCampaign, PythonRetryEqualsTheBuiltInRetryForAnyJobs) {
   std::string first;
   for (const char* jobs : {"1", "2", "4"}) {
     const fs::path out = dir / (std::string("jobs") + jobs);
-    const testing::CliResult run = RunMend("campaign --config " + kSmoke +
-                                           " --policy py-retry --trials 30 --jobs " + jobs +
-                                           " --no-pictures --out " + out.string());
+    const testing::CliResult run =
+        RunMend("campaign --config " + kSmoke + " --policy py-retry --trials 30 --jobs " + jobs +
+                " --no-pictures --out " + out.string());
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const std::string results = ReadFile((out / "results.jsonl").string());
     ASSERT_EQ(Lines(results), 30);
@@ -125,7 +125,7 @@ TEST_P(ExternalPolicyFault, EndsTheTrialWithItsStatusAndTheCampaignGoesOn) {
   const std::string config = FaultConfig(dir, {fault.mode}, fault.mode == "slow" ? 1.0 : 20.0);
   const testing::CliResult result =
       RunMend("campaign --config " + config + " --policy fault-" + fault.mode +
-              " --trials 6 --jobs 1 --out " + (dir / "out").string());
+              " --trials 6 --jobs 1 --no-pictures --out " + (dir / "out").string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const std::vector<json> records = Records(dir / "out");
   ASSERT_EQ(records.size(), 6u);
@@ -143,10 +143,10 @@ TEST_P(ExternalPolicyFault, EndsTheTrialWithItsStatusAndTheCampaignGoesOn) {
     EXPECT_FALSE(record["success"].get<bool>());
   }
   EXPECT_GE(faulted, 2) << "the smoke worlds should fail in a few of 6 trials";
-  // a faulted process is never asked again: a new one per fault (and more for the replays
-  // that draw the snapshots)
+  // a faulted process is never asked again: a new one for the next trial (one worker)
   const int starts = Lines(ReadFile((dir / (fault.mode + ".starts")).string()));
   EXPECT_GE(starts, faulted);
+  EXPECT_LE(starts, faulted + 1);
   const std::string log =
       ReadFile((dir / "out" / "policies" / ("fault-" + fault.mode + ".stderr.log")).string());
   EXPECT_LE(log.size(), static_cast<std::size_t>(starts) * ((1u << 20) + 100));

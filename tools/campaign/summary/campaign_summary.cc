@@ -1,5 +1,6 @@
 #include "tools/campaign/summary/campaign_summary.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "tools/campaign/summary/statistics.h"
@@ -254,10 +255,23 @@ std::string SummaryTable(const json& summary) {
       "success: ground truth over every trial; recoverable: over the trials whose first failure "
       "only a person can clear (a rock not GRASPABLE, not MOVABLE or too slippery to hold) left "
       "out\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "%-7s %7s %17s %11s %9s %9s %10s %10s %8s %7s\n", "policy",
-                "success", "95% interval", "recoverable", "human-aid", "false-suc", "diagnosis",
-                "moa", "actions", "vision");
+  char line[512];
+  // the names' column: 7 wide, wider for a longer name (a policy of one's own, say)
+  int width = 7, pair_width = 16;
+  for (const json& policy : summary["policies"]) {
+    width = std::max(width, static_cast<int>(policy.get_ref<const std::string&>().size()));
+  }
+  // against the floor, and mend against the rest and the rest against mend (a policy of
+  // one's own listed after mend, an external one say, is read against it)
+  const auto shown = [](const json& pair) {
+    return pair["b"] == "none" || pair["a"] == "mend" || pair["b"] == "mend";
+  };
+  for (const auto& [name, pair] : summary["paired"].items()) {
+    if (shown(pair)) pair_width = std::max(pair_width, static_cast<int>(name.size()));
+  }
+  std::snprintf(line, sizeof line, "%-*s %7s %17s %11s %9s %9s %10s %10s %8s %7s\n", width,
+                "policy", "success", "95% interval", "recoverable", "human-aid", "false-suc",
+                "diagnosis", "moa", "actions", "vision");
   text += line;
   const auto percent = [](const json& v) {
     char b[32];
@@ -268,7 +282,7 @@ std::string SummaryTable(const json& summary) {
   for (const json& policy : summary["policies"]) {
     const json& p = summary["per_policy"][policy.get<std::string>()];
     std::snprintf(line, sizeof line,
-                  "%-7s %7s  [%5.1f%%, %5.1f%%] %11s %9s %9s %10s %10s %8.1f %7.1f\n",
+                  "%-*s %7s  [%5.1f%%, %5.1f%%] %11s %9s %9s %10s %10s %8.1f %7.1f\n", width,
                   policy.get<std::string>().c_str(), percent(p["success_rate"]).c_str(),
                   100 * p["success_ci"][0].get<double>(), 100 * p["success_ci"][1].get<double>(),
                   percent(p["success_rate_without_constraint"]).c_str(),
@@ -278,13 +292,10 @@ std::string SummaryTable(const json& summary) {
     text += line;
   }
   for (const auto& [name, pair] : summary["paired"].items()) {
-    // against the floor, and mend against the rest and the rest against mend (a policy of
-    // one's own listed after mend, an external one say, is read against it)
-    const bool shown = pair["b"] == "none" || pair["a"] == "mend" || pair["b"] == "mend";
-    if (!shown) continue;
+    if (!shown(pair)) continue;
     std::snprintf(line, sizeof line,
-                  "%-16s difference %+6.1f%% [%+6.1f%%, %+6.1f%%], McNemar p %.3g\n", name.c_str(),
-                  100 * pair["difference"].get<double>(),
+                  "%-*s difference %+6.1f%% [%+6.1f%%, %+6.1f%%], McNemar p %.3g\n", pair_width,
+                  name.c_str(), 100 * pair["difference"].get<double>(),
                   100 * pair["difference_ci"][0].get<double>(),
                   100 * pair["difference_ci"][1].get<double>(), pair["mcnemar_p"].get<double>());
     text += line;
