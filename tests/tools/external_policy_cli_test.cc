@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -196,6 +197,38 @@ TEST(ExternalPolicyCampaign, AStderrFloodIsCappedInItsLogAndTheAnswerStands) {
       ReadFile((dir / "out" / "policies" / "fault-stderr-flood.stderr.log").string());
   EXPECT_THAT(log, HasSubstr("[mend: stderr truncated after 1048576 bytes]"));
   EXPECT_LE(log.size(), static_cast<std::size_t>(starts) * ((1u << 20) + 100));
+  fs::remove_all(dir);
+}
+
+TEST(ExternalPolicyCampaign, ItsExplanationAndOutcomeAreScoredAsMendsAre) {
+  const fs::path dir = testing::FreshTempDir("scored");
+  const std::string config = FaultConfig(dir, {"scored"}, 20.0);
+  const testing::CliResult result = RunMend("campaign --config " + config +
+                                            " --policy fault-scored --trials 12 --jobs 2 "
+                                            "--no-pictures --out " +
+                                            (dir / "out").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  int explained = 0, identified = 0;
+  for (const json& record : Records(dir / "out")) {
+    if (record["failures"].empty()) continue;
+    const json& failure = record["failures"][0];
+    EXPECT_EQ(record["status"], "human_aid") << record.dump();
+    ASSERT_TRUE(failure["explanation"].is_object()) << failure.dump();
+    const std::string kind = failure["explanation"]["kind"];
+    EXPECT_EQ(kind.substr(kind.find('@') + 1),
+              failure["action"].get<std::string>().substr(
+                  0, failure["action"].get<std::string>().find('(')));
+    // scored against the true causes, as FRA's diagnosis is
+    const json& causes = failure["true_causes"];
+    EXPECT_EQ(failure["diagnosis_correct"].get<bool>(),
+              std::find(causes.begin(), causes.end(), kind) != causes.end());
+    ++explained;
+    if (failure["identified_outcome"].is_string()) ++identified;
+  }
+  EXPECT_GE(explained, 3);
+  EXPECT_GE(identified, 1);  // a MOVE-HAND-TO-GRASP failure: its model's first outcome
+  const json summary = json::parse(ReadFile((dir / "out" / "summary.json").string()));
+  EXPECT_TRUE(summary["per_policy"]["fault-scored"]["diagnosis_accuracy"].is_number());
   fs::remove_all(dir);
 }
 

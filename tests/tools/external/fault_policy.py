@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""A misbehaving external policy for mend's tests (tests/tools/external_policy_cli_test.cc).
+"""A scripted external policy for mend's tests (tests/tools/external_policy_cli_test.cc).
 
 Usage: fault_policy.py MODE [LOG]. It speaks tools/campaign/external/protocol.md correctly up
 to the first failure, then commits the fault MODE names; a mode ending in "-hello" commits it
-at the handshake instead. With LOG, it appends one line per process start to that file (the
-tests count restarts).
+at the handshake instead. Mode "scored" commits none: it aborts at each failure with an
+explanation (the failed action's first failure reason, from hello) and an outcome (the
+model's first), to be scored. With LOG, it appends one line per process start to that file
+(the tests count restarts).
 """
 import json
 import os
@@ -21,6 +23,21 @@ if len(sys.argv) > 2:
 def send(text):
     sys.stdout.write(text + "\n")
     sys.stdout.flush()
+
+
+ACTIONS = {}  # hello's action models, by name
+
+
+def scored(failure):
+    """An abort with an explanation and an outcome, for the scoring to read."""
+    action = failure["failed_action"].split("(")[0]
+    model = ACTIONS[action]
+    reasons = (model["operational_errors"] + model["needed"] + model["preconditions"] +
+               model["constraints"])
+    decision = {"abort": "scored", "explanation": reasons[0].split("(")[0] + "@" + action}
+    if failure["outcome_model"] is not None:
+        decision["outcome"] = failure["outcome_model"]["outcomes"][0]["name"]
+    send(json.dumps(decision))
 
 
 def fault():
@@ -73,11 +90,14 @@ for line in sys.stdin:
     message = json.loads(line)
     kind = message["type"]
     if kind == "hello":
+        ACTIONS.update({a["name"]: a for a in message["actions"]})
         if MODE.endswith("-hello"):
             fault()
         send(json.dumps({"hello": "fault-" + MODE, "protocol": 1}))
     elif kind == "reset":
         send(json.dumps({"ready": message["trial"]}))
+    elif kind == "failure" and MODE == "scored":
+        scored(message)
     elif kind == "failure":
         fault()
     elif kind == "bye":
