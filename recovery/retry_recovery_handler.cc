@@ -5,23 +5,23 @@ namespace {
 
 constexpr char kPrefix[] = "RETRY: ";
 
-// True when some action achieves the false precondition `what` (its text) of `call`.
-bool PreconditionAchievable(const core::KnowledgeBase& kb, const core::ActionCall& call,
-                            const std::string& what) {
+}  // namespace
+
+std::vector<core::Step> PreconditionAchievers(const core::KnowledgeBase& kb,
+                                              const core::ActionCall& call,
+                                              const std::string& what) {
   const core::ActionModel* model = kb.FindAction(call.action);
-  if (model == nullptr) return false;
+  if (model == nullptr) return {};
   const core::Bindings bindings = model->Bind(call.args);
   for (const core::FailureReason& reason : model->failure_reasons) {
     const core::Proposition condition = core::Substitute(reason.what, bindings);
     if (reason.kind != core::FailureKind::kPrecondition || core::ToString(condition) != what) {
       continue;
     }
-    return !core::FindAchievingSteps(kb, core::Condition{reason.kind, condition}).empty();
+    return core::FindAchievingSteps(kb, core::Condition{reason.kind, condition});
   }
-  return false;
+  return {};
 }
-
-}  // namespace
 
 std::optional<std::string> WhyRepeatCannotRun(const core::RecoveryContext& context) {
   const core::NodeFailure& failure = context.failure;
@@ -35,7 +35,7 @@ std::optional<std::string> WhyRepeatCannotRun(const core::RecoveryContext& conte
       return "INTERPRET cannot turn the action into primitives (" + failure.what + ")";
     case core::FailureSource::kPrecondition:
       if (node != nullptr &&
-          PreconditionAchievable(context.knowledge.kb, node->call, failure.what)) {
+          !PreconditionAchievers(context.knowledge.kb, node->call, failure.what).empty()) {
         return std::nullopt;
       }
       return "precondition " + failure.what + " is false and no action achieves it";

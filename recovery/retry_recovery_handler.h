@@ -9,10 +9,17 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "recovery/fra_recovery_handler.h"
 
 namespace mend::recovery {
+
+// The steps the knowledge base finds achieve the false precondition `what` (its text) of
+// `call` (core::FindAchievingSteps); empty when none does, or `what` is no precondition of it.
+std::vector<core::Step> PreconditionAchievers(const core::KnowledgeBase& kb,
+                                              const core::ActionCall& call,
+                                              const std::string& what);
 
 // Why repeating the failed action of `context` could run nothing, or nothing when it could: a
 // false constraint, a bad parameter or an action INTERPRET cannot turn into primitives fails
