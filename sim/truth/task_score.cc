@@ -34,6 +34,8 @@ TaskScore ScorePickup(const World& world, int rock, const ObjectStart& start) {
   const double rise = score.object_position[2] - start.position[2];
   const bool left = InContact(world.model(), world.data(), rock, world.index().finger_left_body);
   const bool right = InContact(world.model(), world.data(), rock, world.index().finger_right_body);
+  score.rise = rise;
+  score.held = left && right;
   score.success = rise >= kLiftedHeight && left && right;
   score.verdict = Format("rose %.3f m", rise) +
                   (left && right ? ", held between both fingers" : ", not held by both fingers");
@@ -58,6 +60,10 @@ TaskScore ScoreCollect(const World& world, int rock, const std::string& station_
   const bool resting = InContact(m, world.data(), rock, station_body);
   const bool released = !InContact(m, world.data(), rock, world.index().finger_left_body) &&
                         !InContact(m, world.data(), rock, world.index().finger_right_body);
+  score.station_offset = off;
+  score.station_tolerance = tolerance;
+  score.resting = resting;
+  score.released = released;
   score.success = off <= tolerance && resting && released;
   score.verdict =
       Format("%.1f mm from the station centre (tolerance %.1f mm)", off * 1000, tolerance * 1000) +

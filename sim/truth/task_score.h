@@ -17,6 +17,13 @@ struct TaskScore {
   std::string goal;                     // e.g. "ROCK1 lifted" / "ROCK1 on STATION1"
   std::string verdict;                  // what the truth shows, in words with numbers
   core::Vec3 object_position{0, 0, 0};  // the object's true final position
+  // The numbers behind the verdict (a falsifier's margin): PICKUP's rise (m) above the start and
+  // whether both fingers touch the object; COLLECT's horizontal distance (m) from the station
+  // centre, the station's tolerance (m), whether the object rests on it and is released.
+  double rise = 0;
+  bool held = false;
+  double station_offset = 0, station_tolerance = 0;
+  bool resting = false, released = false;
 };
 
 // The true start of an object, recorded before the plan runs (the lift is measured from it).

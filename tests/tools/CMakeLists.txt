@@ -62,6 +62,15 @@ endfunction()
 mend_add_campaign_script_test(kill_resume_test 900)
 # discovery and campaign bytes for --jobs 1, 2 and 8
 mend_add_campaign_script_test(jobs_determinism_test 1200)
+# `mend falsify` killed three times and interrupted once, resumed: an uninterrupted run's bytes
+mend_add_campaign_script_test(falsify_kill_resume_test 900)
+# `mend falsify` through the binary: its files, replays, --jobs, --compare and bad input. Heavy:
+# the searches (the bad-input case runs one small search)
+mend_add_test(tools_falsify_cli_test SOURCES falsify_cli_test.cc LIBS nlohmann_json::nlohmann_json
+              HEAVY "FalsifyCli.WritesItsFiles*:FalsifyCli.TheSameBytes*:FalsifyCli.Compare*")
+target_include_directories(tools_falsify_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tools_falsify_cli_test PRIVATE MEND_BINARY="$<TARGET_FILE:mend>")
+add_dependencies(tools_falsify_cli_test mend)
 # external policies (Python processes) and a registered C++ policy, through the binary. Heavy:
 # the whole campaigns, and the faults but three (the sanitizer run keeps not-json, exit and a
 # bad handshake, with the config errors and `mend run --policy-command`)

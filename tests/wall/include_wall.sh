@@ -32,6 +32,7 @@ readonly -A kCampaignLayers=(
   [pictures]='io core recovery sim render'
   [runner]='external records pictures report summary trial config io core recovery sim render'
   [discovery]='runner records trial config io core recovery sim render'
+  [falsify]='runner external records pictures report summary trial config io core recovery sim render'
   [learning]='discovery summary config core recovery'
 )
 

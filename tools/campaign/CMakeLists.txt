@@ -7,6 +7,7 @@
 #   pictures               failure trees and snapshots (render/)
 #   runner                 campaigns on worker threads: files, resume, shards, merge
 #   discovery              outcome discovery on the runner
+#   falsify                a search for the worlds where recovery fails, on the runner
 #   learning               outcome models fitted to discovery's readings
 add_subdirectory(io)
 add_subdirectory(config)
@@ -18,9 +19,10 @@ add_subdirectory(external)
 add_subdirectory(pictures)
 add_subdirectory(runner)
 add_subdirectory(discovery)
+add_subdirectory(falsify)
 add_subdirectory(learning)
 
 # mend_experiment: everything above, for the command line (tools/cli/) and the benchmarks
 add_library(mend_experiment INTERFACE)
 target_link_libraries(mend_experiment INTERFACE mend_campaign_runner mend_campaign_discovery
-                      mend_campaign_learning)
+                      mend_campaign_falsify mend_campaign_learning)

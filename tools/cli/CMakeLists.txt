@@ -5,6 +5,7 @@ add_library(mend_cli
   cmd_campaign.cc
   cmd_check.cc
   cmd_discover.cc
+  cmd_falsify.cc
   cmd_eye_eval.cc
   cmd_learn.cc
   cmd_run.cc

@@ -14,6 +14,7 @@
 #include "tools/cli/cmd_check.h"
 #include "tools/cli/cmd_discover.h"
 #include "tools/cli/cmd_eye_eval.h"
+#include "tools/cli/cmd_falsify.h"
 #include "tools/cli/cmd_learn.h"
 #include "tools/cli/cmd_run.h"
 #include "tools/cli/cmd_scenario.h"
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   AddTestsMinCommand(&app, &global, &exit_code);
   AddDiscoverCommand(&app, &global, &exit_code);
   AddLearnCommand(&app, &global, &exit_code);
+  AddFalsifyCommand(&app, &global, &exit_code);
   RefuseEmptyValues(&app);
   try {
     app.parse(argc, argv);

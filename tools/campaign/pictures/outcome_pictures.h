@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/exec/trace_event.h"
 #include "render/camera_renderer.h"
 #include "sim/physics/world.h"
 
@@ -23,6 +24,28 @@ class OutcomeCamera {
 
  private:
   std::unique_ptr<render::CameraRenderer> renderer_;
+};
+
+// An observer that renders the pictures when a replayed trial's failure at `node` is recorded
+// (give it the world from the trial's step hook).
+class SnapshotAtFailure : public core::ExecutiveObserver {
+ public:
+  explicit SnapshotAtFailure(int node) : node_(node) {}
+  void SetWorld(sim::World* world) { world_ = world; }
+  void OnEvent(const core::TraceEvent& event) override {
+    if (event.kind != core::EventKind::kFailure || event.node != node_ || taken_ || !world_) return;
+    OutcomeCamera camera(*world_);
+    pictures_ = camera.Take(world_);
+    taken_ = true;
+  }
+  bool taken() const { return taken_; }
+  const OutcomePictures& pictures() const { return pictures_; }
+
+ private:
+  int node_;
+  sim::World* world_ = nullptr;
+  bool taken_ = false;
+  OutcomePictures pictures_;
 };
 
 }  // namespace mend::campaign

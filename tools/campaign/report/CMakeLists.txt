@@ -6,6 +6,7 @@ add_library(mend_campaign_report
   report_html.cc
   report_json.cc
   report_reader.cc
+  falsify_report.cc
   report_sections.cc
   svg_axes.cc
   svg_chart.cc

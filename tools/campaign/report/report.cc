@@ -66,6 +66,10 @@ std::string BuildReportHtml(const ReportInputs& in) {
          "</body>\n</html>\n";
 }
 
+std::string ReportStyle() {
+  return kStyle;
+}
+
 std::string EncodeBase64(std::string_view bytes) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

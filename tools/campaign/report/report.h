@@ -71,6 +71,9 @@ bool ReadReportInputs(const std::string& dir, ReportInputs* in, std::string* err
 // `bytes` in standard base64 with padding (RFC 4648), for data: URIs.
 std::string EncodeBase64(std::string_view bytes);
 
+// The reports' style sheet (the campaign's and the falsifier's).
+std::string ReportStyle();
+
 }  // namespace mend::campaign
 
 #endif  // MEND_TOOLS_CAMPAIGN_REPORT_REPORT_H_

@@ -66,27 +66,6 @@ class FirstOfEach {
   std::map<std::string, Replay> trees_, snapshots_;
 };
 
-// Renders the pictures when the replayed trial's failure at `node` is recorded.
-class SnapshotAtFailure : public core::ExecutiveObserver {
- public:
-  explicit SnapshotAtFailure(int node) : node_(node) {}
-  void SetWorld(sim::World* world) { world_ = world; }
-  void OnEvent(const core::TraceEvent& event) override {
-    if (event.kind != core::EventKind::kFailure || event.node != node_ || taken_ || !world_) return;
-    OutcomeCamera camera(*world_);
-    pictures_ = camera.Take(world_);
-    taken_ = true;
-  }
-  bool taken() const { return taken_; }
-  const OutcomePictures& pictures() const { return pictures_; }
-
- private:
-  int node_;
-  sim::World* world_ = nullptr;
-  bool taken_ = false;
-  OutcomePictures pictures_;
-};
-
 void WriteTree(const PolicyRun& run, const Replay& replay, const std::string& dir) {
   for (const recovery::RecoveryEpisode& episode : run.episodes) {
     if (!episode.chosen || CauseKey(*episode.chosen) != replay.name) continue;

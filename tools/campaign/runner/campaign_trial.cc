@@ -46,7 +46,17 @@ CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const st
                                const recovery::OutcomeModels* models,
                                const std::vector<core::ExecutiveObserver*>& observers,
                                const sim::StepHook& step_hook, const std::string& policy_logs) {
-  const WorldSample sample = SampleWorld(config, trial);
+  return RunCampaignTrial(config, SampleWorld(config, trial), policy, data_dir, knowledge, models,
+                          observers, step_hook, policy_logs);
+}
+
+CampaignTrial RunCampaignTrial(const CampaignConfig& config, const WorldSample& sample,
+                               const std::string& policy, const std::string& data_dir,
+                               const core::Knowledge& knowledge,
+                               const recovery::OutcomeModels* models,
+                               const std::vector<core::ExecutiveObserver*>& observers,
+                               const sim::StepHook& step_hook, const std::string& policy_logs) {
+  const int trial = sample.trial;
   CampaignTrial out;
   try {
     recovery::PolicyOptions options;

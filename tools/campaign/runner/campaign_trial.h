@@ -36,6 +36,16 @@ CampaignTrial RunCampaignTrial(const CampaignConfig& config, int trial, const st
                                const sim::StepHook& step_hook = {},
                                const std::string& policy_logs = "");
 
+// The same for a world drawn elsewhere (a falsifier's search distribution): `sample` is the
+// trial's world, its index and seed; the record is the one a campaign writes for it.
+CampaignTrial RunCampaignTrial(const CampaignConfig& config, const WorldSample& sample,
+                               const std::string& policy, const std::string& data_dir,
+                               const core::Knowledge& knowledge,
+                               const recovery::OutcomeModels* models,
+                               const std::vector<core::ExecutiveObserver*>& observers = {},
+                               const sim::StepHook& step_hook = {},
+                               const std::string& policy_logs = "");
+
 }  // namespace mend::campaign
 
 #endif  // MEND_TOOLS_CAMPAIGN_RUNNER_CAMPAIGN_TRIAL_H_

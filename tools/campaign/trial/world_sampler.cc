@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
 #include "sim/errors/random_stream.h"
 
@@ -17,7 +18,7 @@ constexpr std::array<const char*, 3> kAxes = {"x", "y", "z"};
 
 // Each key draws from a stream of its own, seeded by the trial and the key's name: adding,
 // removing or changing one distribution never shifts the draws of another.
-class KeyedDraws {
+class KeyedDraws : public WorldDraws {
  public:
   explicit KeyedDraws(uint64_t trial_seed)
       : base_(sim::StreamSeed(trial_seed, sim::RandomStream::kCampaignWorld)) {}
@@ -27,12 +28,10 @@ class KeyedDraws {
     for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
     return std::mt19937_64(sim::TrialSeed(base_, h));
   }
-  double Draw(const std::string& key, const Distribution& d) const {
+  double Draw(const std::string& key, const Distribution& d) const override {
     std::mt19937_64 rng = Stream(key);
     return d.Draw(rng);
   }
-  // A uniform number in [0, 1) for a yes/no draw of `key`.
-  double Unit(const std::string& key) const { return Draw(key, Distribution::Uniform(0, 1)); }
 
  private:
   uint64_t base_;
@@ -68,7 +67,7 @@ std::vector<std::pair<std::string, const Distribution*>> Distributions(const Cam
 }
 
 // Whether each injection happens: one draw per group (or per ungrouped injection).
-std::vector<bool> InjectionsThatHappen(const CampaignConfig& config, const KeyedDraws& draws) {
+std::vector<bool> InjectionsThatHappen(const CampaignConfig& config, const WorldDraws& draws) {
   std::vector<bool> happens(config.injections.size(), false);
   std::map<std::string, double> group_draw, group_used;
   for (size_t i = 0; i < config.injections.size(); ++i) {
@@ -88,7 +87,7 @@ std::vector<bool> InjectionsThatHappen(const CampaignConfig& config, const Keyed
   return happens;
 }
 
-sim::ActionServoInjection DrawInjection(const ServoInjection& injection, const KeyedDraws& draws) {
+sim::ActionServoInjection DrawInjection(const ServoInjection& injection, const WorldDraws& draws) {
   sim::ActionServoInjection out;
   out.name = injection.name;
   out.action = injection.action;
@@ -108,10 +107,15 @@ sim::ActionServoInjection DrawInjection(const ServoInjection& injection, const K
 }  // namespace
 
 WorldSample SampleWorld(const CampaignConfig& config, int trial) {
+  const uint64_t seed = sim::TrialSeed(config.seed, static_cast<uint64_t>(trial));
+  return SampleWorld(config, trial, seed, KeyedDraws(seed));
+}
+
+WorldSample SampleWorld(const CampaignConfig& config, int trial, uint64_t seed,
+                        const WorldDraws& draws) {
   WorldSample sample;
   sample.trial = trial;
-  sample.seed = sim::TrialSeed(config.seed, static_cast<uint64_t>(trial));
-  const KeyedDraws draws(sample.seed);
+  sample.seed = seed;
   for (const auto& [key, distribution] : Distributions(config)) {
     sample.values[key] = draws.Draw(key, *distribution);
   }
@@ -133,6 +137,54 @@ WorldSample SampleWorld(const CampaignConfig& config, int trial) {
     sample.values[sweep.key] = sweep.values[static_cast<size_t>(trial) % sweep.values.size()];
   }
   return sample;
+}
+
+std::vector<WorldDrawKey> WorldDrawKeys(const CampaignConfig& config) {
+  std::vector<WorldDrawKey> keys;
+  const auto add = [&](const std::string& key, const Distribution& d, bool happens) {
+    keys.push_back({key, d, false, happens && d.kind != Distribution::Kind::kFixed});
+  };
+  const auto add_unit = [&](const std::string& key, double probability) {
+    keys.push_back({key, Distribution::Uniform(0, 1), true, probability > 0 && probability < 1});
+  };
+  for (const auto& [key, distribution] : Distributions(config)) add(key, *distribution, true);
+  add_unit("rock.wedged", config.wedged_probability);
+  add_unit("clutter", config.clutter_probability);
+  std::map<std::string, double> group_total;
+  std::map<std::string, int> group_members;
+  for (const ServoInjection& injection : config.injections) {
+    if (injection.group.empty()) continue;
+    group_total[injection.group] += injection.probability;
+    group_members[injection.group] += injection.probability > 0;
+  }
+  std::set<std::string> groups;
+  for (const ServoInjection& injection : config.injections) {
+    if (injection.group.empty()) {
+      add_unit("servo.injection." + injection.name, injection.probability);
+    } else if (groups.insert(injection.group).second) {
+      // a group's draw picks one of its injections, or none when their sum is below 1
+      const double total = group_total[injection.group];
+      const int members = group_members[injection.group];
+      keys.push_back({"servo.group." + injection.group, Distribution::Uniform(0, 1), true,
+                      members > 1 || (members == 1 && total < 1)});
+    }
+  }
+  for (const ServoInjection& injection : config.injections) {
+    const bool happens = injection.probability > 0;
+    const std::string prefix = "servo.injection." + injection.name + ".";
+    if (!injection.action.empty()) {
+      if (injection.scale) add(prefix + "scale", *injection.scale, happens);
+      for (int j = 0; j < kConfigArmJoints; ++j) {
+        if (!injection.scale && injection.joints[j]) {
+          add(prefix + kArmJointKeys[j], *injection.joints[j], happens);
+        }
+      }
+    }
+    for (const auto& [key, distribution] : injection.overrides) {
+      add(prefix + "override." + key, distribution, happens);
+    }
+  }
+  return keys;
 }
 
 std::vector<core::Vec3> SampledRockSizes(CampaignConfig config, uint64_t seed, int count) {
