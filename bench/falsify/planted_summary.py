@@ -53,5 +53,20 @@ def main(out, computed):
                   f"{'yes' if trusted else 'no'}")
 
 
+def overhead(out):
+    """The largest share of the search's own work (proposing, fitting, clustering,
+    estimating) in the trials' wall time, over every run (timing.json)."""
+    shares = []
+    for path in glob.glob(os.path.join(out, "*-*/timing.json")):
+        t = json.load(open(path))
+        shares.append((t["overhead"], t["search_s"], t["trials_s"], path))
+    if shares:
+        worst = max(shares)
+        print(f"\nsearch overhead: at most {100 * worst[0]:.3f}% of the trials' time "
+              f"({worst[1]:.3f} s of {worst[2]:.1f} s, {os.path.dirname(worst[3])}), "
+              f"over {len(shares)} runs")
+
+
 if __name__ == "__main__":
     main(sys.argv[1], float(sys.argv[2]) if len(sys.argv) > 2 else 0.00244)
+    overhead(sys.argv[1])

@@ -149,8 +149,10 @@ std::string Text(const std::vector<json>& lines) {
   return text;
 }
 
-// The representative trial of each mode, replayed with its snapshot at the first failure and
-// the failure tree of its first explained failure; whether each replay gave the recorded record.
+// The representative trial of each mode replayed twice: as its replay command runs it, which
+// must give the recorded record (the tree comes from this run), and with its snapshot at the first
+// failure (rendering there may change what follows, not the moment it shows). Returns whether
+// each replay gave the recorded record.
 std::vector<bool> RenderModes(const CampaignConfig& config, const FalsifySettings& settings,
                               const LatentSpace& space, const std::vector<FailureMode>& modes,
                               const std::vector<SearchedTrial>& trials,
@@ -158,29 +160,33 @@ std::vector<bool> RenderModes(const CampaignConfig& config, const FalsifySetting
                               const recovery::OutcomeModels* models) {
   std::vector<char> same(modes.size(), 0);
   fs::create_directories(options.out_dir + "/modes");
+  const std::string logs = options.out_dir + "/policies";
   RunIndexed(
       static_cast<int>(modes.size()), ClampJobs(options.jobs, int(modes.size())), [&](int m) {
         const SearchedTrial& t = trials[modes[m].representative];
-        const json& failures = t.record.at("failures");
-        SnapshotAtFailure snapshot(failures.empty() ? -1 : failures[0].at("node").get<int>());
-        const sim::StepHook hook = [&](sim::World& world) { snapshot.SetWorld(&world); };
         const WorldSample sample =
             LatentWorld(config, space, t.index,
                         sim::TrialSeed(config.seed, static_cast<uint64_t>(t.index)), t.z);
-        CampaignTrial trial =
-            RunCampaignTrial(config, sample, settings.policy, options.data_dir, knowledge, models,
-                             {&snapshot}, hook, options.out_dir + "/policies");
-        same[m] = trial.record == t.record;
         const std::string base = options.out_dir + "/modes/" + modes[m].id;
+        const CampaignTrial plain = RunCampaignTrial(
+            config, sample, settings.policy, options.data_dir, knowledge, models, {}, {}, logs);
+        same[m] = plain.record == t.record;
+        if (plain.run) {
+          for (const recovery::RecoveryEpisode& episode : plain.run->episodes) {
+            if (!episode.chosen) continue;
+            WriteFailureTreeFiles(episode.tree, &*episode.chosen, base + "-tree.dot");
+            break;
+          }
+        }
+        const json& failures = t.record.at("failures");
+        if (failures.empty()) return;
+        SnapshotAtFailure snapshot(failures[0].at("node").get<int>());
+        const sim::StepHook hook = [&](sim::World& world) { snapshot.SetWorld(&world); };
+        RunCampaignTrial(config, sample, settings.policy, options.data_dir, knowledge, models,
+                         {&snapshot}, hook, logs);
         if (snapshot.taken()) {
           render::WritePngAtomic(base + "-overview.png", snapshot.pictures().overview);
           render::WritePngAtomic(base + "-closeup.png", snapshot.pictures().closeup);
-        }
-        if (!trial.run) return;
-        for (const recovery::RecoveryEpisode& episode : trial.run->episodes) {
-          if (!episode.chosen) continue;
-          WriteFailureTreeFiles(episode.tree, &*episode.chosen, base + "-tree.dot");
-          break;
         }
       });
   CloseThreadConnections();

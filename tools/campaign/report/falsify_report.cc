@@ -1,6 +1,7 @@
 #include "tools/campaign/report/falsify_report.h"
 
 #include <filesystem>
+#include <set>
 
 #include "core/text_file.h"
 #include "tools/campaign/io/atomic_file.h"
@@ -72,8 +73,8 @@ std::string EstimateSection(const json& m) {
       std::to_string(m.value("counterexamples", 0)) + " counterexamples.");
   body += Table(
       {"estimate of P(counterexample) under the nominal distribution", "p [95% interval]", "how"},
-      {{m.value("method", "?"), Interval(e), Esc(e.value("how", ""))},
-       {"plain MC", Interval(mc), Esc(mc.value("how", ""))}});
+      {{m.value("method", "?"), Interval(e), e.value("how", "")},
+       {"plain MC", Interval(mc), mc.value("how", "")}});
   return Section("estimate", "Failure probability", body + Warning(e));
 }
 
@@ -111,23 +112,23 @@ std::string ProgressSection(const std::vector<json>& iterations) {
                      Table({"iteration", "trials", "level", "lowest", "counterexamples"}, rows));
 }
 
-std::string Picture(const std::map<std::string, std::string>& pictures, const std::string& name) {
-  const auto it = pictures.find(name);
-  if (it == pictures.end()) return "";
-  if (name.ends_with(".svg")) return "<div class=\"tree\">" + it->second + "</div>";
-  return "<img alt=\"" + Esc(name) + "\" src=\"data:image/png;base64," + EncodeBase64(it->second) +
-         "\">";
+// A picture beside the report, by its path relative to the directory (linked, not embedded:
+// a search's report stays small whatever its modes).
+std::string Picture(const std::set<std::string>& pictures, const std::string& name) {
+  if (!pictures.count(name)) return "";
+  return "<a href=\"" + Esc(name) + "\"><img alt=\"" + Esc(name) + "\" src=\"" + Esc(name) +
+         "\"></a>";
 }
 
-std::string ModesSection(const json& m, const std::map<std::string, std::string>& pictures) {
+std::string ModesSection(const json& m, const std::set<std::string>& pictures) {
   const json& modes = m.value("modes", json::array());
   if (modes.empty()) return Section("modes", "Failure modes", Absent("no counterexample found"));
   std::vector<std::vector<std::string>> rows;
   std::string figures;
   for (const json& mode : modes) {
-    std::vector<std::string> row = {Esc(mode.value("id", "")),
-                                    Esc(SignatureText(mode.value("signature", json()))),
-                                    std::to_string(mode.value("size", 0)), Esc(RegionText(mode)),
+    std::vector<std::string> row = {mode.value("id", ""),
+                                    SignatureText(mode.value("signature", json())),
+                                    std::to_string(mode.value("size", 0)), RegionText(mode),
                                     Interval(mode.value("probability", json()))};
     if (mode.contains("compare")) {
       row.push_back(std::to_string(mode["compare"].value("succeeds", 0)) + " of " +
@@ -163,8 +164,8 @@ std::string CompareSection(const json& m) {
       std::to_string(c.value("only_" + second + "_fails", 0)) + ". " + c.value("note", ""));
   std::vector<std::vector<std::string>> rows;
   for (const json& mode : c.value("reverse_modes", json::array())) {
-    rows.push_back({Esc(mode.value("id", "")), Esc(SignatureText(mode.value("signature", json()))),
-                    std::to_string(mode.value("size", 0)), Esc(RegionText(mode)),
+    rows.push_back({mode.value("id", ""), SignatureText(mode.value("signature", json())),
+                    std::to_string(mode.value("size", 0)), RegionText(mode),
                     Interval(mode.value("probability", json()))});
   }
   if (!rows.empty()) {
@@ -185,7 +186,7 @@ bool ReadAll(const std::string& path, std::string* text) {
 }  // namespace
 
 std::string BuildFalsifyReportHtml(const json& modes, const std::vector<json>& iterations,
-                                   const std::map<std::string, std::string>& pictures) {
+                                   const std::set<std::string>& pictures) {
   const std::string title = "MEND falsification report: " + modes.value("config", "?") + " under " +
                             modes.value("policy", "?");
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
@@ -215,12 +216,12 @@ bool WriteFalsifyReport(const std::string& dir, std::string* error) {
     *error = e.what();
     return false;
   }
-  std::map<std::string, std::string> pictures;
+  std::set<std::string> pictures;
   for (const json& mode : modes.value("modes", json::array())) {
     for (const json& file : mode.value("representative", json()).value("pictures", json::array())) {
-      std::string bytes;
-      if (file.is_string() && ReadAll(dir + "/" + file.get<std::string>(), &bytes)) {
-        pictures[file.get<std::string>()] = bytes;
+      if (file.is_string() &&
+          std::filesystem::is_regular_file(dir + "/" + file.get<std::string>())) {
+        pictures.insert(file.get<std::string>());
       }
     }
   }

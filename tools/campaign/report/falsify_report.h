@@ -5,18 +5,18 @@
 #ifndef MEND_TOOLS_CAMPAIGN_REPORT_FALSIFY_REPORT_H_
 #define MEND_TOOLS_CAMPAIGN_REPORT_FALSIFY_REPORT_H_
 
-#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace mend::campaign {
 
-// The page for `modes` (modes.json) and `iterations` (iterations.jsonl's lines); `pictures`
-// maps a picture's path (relative to the directory) to its bytes (embedded as data URIs).
+// The page for `modes` (modes.json) and `iterations` (iterations.jsonl's lines); `pictures`:
+// the pictures' paths (relative to the directory) that exist, linked from the page.
 std::string BuildFalsifyReportHtml(const nlohmann::json& modes,
                                    const std::vector<nlohmann::json>& iterations,
-                                   const std::map<std::string, std::string>& pictures);
+                                   const std::set<std::string>& pictures);
 
 // Writes DIR/report.html whole; false with `error` set when an input is unreadable or the page
 // cannot be written.

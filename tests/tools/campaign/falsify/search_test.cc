@@ -72,7 +72,7 @@ TEST_P(SearchCoverageTest, FindsTheRareRegionAndItsIntervalCoversTheTruth) {
     covered += out.estimate.lo <= kTrueP && kTrueP <= out.estimate.hi;
   }
   EXPECT_EQ(found, kSeeds);
-  // measured: ce 17-18 of 20, ams 16 of 20 (two of its four misses not converged, flagged)
+  // measured: ce 18 of 20, ams 16 of 20 (two of its four misses not converged, flagged)
   EXPECT_GE(covered, 16) << "of " << kSeeds << " intervals covered P = " << kTrueP;
 }
 
