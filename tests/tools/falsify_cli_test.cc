@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -157,6 +158,16 @@ TEST(FalsifyCli, BadInputIsRefusedWithWhatToDo) {
   r = RunMend("falsify --out '" + out + "' --replay 20");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("--replay 20: the search has 20 trials (0..19)"));
+  // a hand-edited falsify.jsonl: the file and line, not a crash
+  const std::string text = ReadFile(out + "/falsify.jsonl");
+  const size_t second = text.find('\n') + 1;
+  {
+    std::ofstream edited(out + "/falsify.jsonl", std::ios::trunc);
+    edited << text.substr(0, second) << "{\"trial\": 1, \"iteration\": 0}\n";
+  }
+  r = RunMend("falsify --resume --out '" + out + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("falsify.jsonl:2: not a trial of the search"));
   r = RunMend("falsify --resume --out '" + dir + "/empty'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = RunMend("falsify --method cem --out '" + dir + "/m'");

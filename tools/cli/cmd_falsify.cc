@@ -90,7 +90,8 @@ int Replay(const GlobalOptions& global, const FalsifyOptions& options) {
   if (policy == settings.policy) {
     const std::vector<nlohmann::json> lines =
         campaign::ReadJsonLines(options.out + "/falsify.jsonl", true);
-    const bool same = lines.at(options.replay).at("record") == record;
+    const nlohmann::json& line = lines.at(options.replay);
+    const bool same = line.contains("record") && line.at("record") == record;
     std::cerr << "falsify: the replay " << (same ? "equals" : "DIFFERS FROM") << " trial "
               << options.replay << " of " << options.out << "/falsify.jsonl\n";
     if (!same) return kExitInternal;

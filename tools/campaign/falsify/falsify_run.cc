@@ -120,6 +120,17 @@ std::vector<std::vector<json>> RecordedIterations(const std::string& path) {
       throw UsageError(path + ":" + std::to_string(next + 1) + ": not the search's line (trial " +
                        std::to_string(next) + " expected)");
     }
+    const bool shaped = line.contains("latent") && line["latent"].is_object() &&
+                        line.contains("objective") && line["objective"].is_number() &&
+                        line.contains("score") && line["score"].is_number() &&
+                        line.contains("counterexample") && line["counterexample"].is_boolean() &&
+                        line.contains("constraint") && line["constraint"].is_boolean() &&
+                        line.contains("record") && line["record"].is_object();
+    if (!shaped) {
+      throw UsageError(path + ":" + std::to_string(next + 1) +
+                       ": not a trial of the search (it needs latent, score, objective, "
+                       "counterexample, constraint and record)");
+    }
     const int iteration = line["iteration"].get<int>();
     if (iteration == static_cast<int>(iterations.size())) iterations.emplace_back();
     if (iteration != static_cast<int>(iterations.size()) - 1) {
@@ -437,7 +448,10 @@ json ReplayFalsifyTrial(const CampaignConfig& config, const std::string& dir, in
   }
   const LatentSpace space = LatentSpace::Of(config);
   std::string error;
-  const std::optional<Latent> z = LatentFromJson(space, lines[trial].at("latent"), &error);
+  const json& line = lines[trial];
+  const std::optional<Latent> z = line.is_object() && line.contains("latent")
+                                      ? LatentFromJson(space, line.at("latent"), &error)
+                                      : (error = "the line has no \"latent\"", std::nullopt);
   if (!z) throw UsageError(path + ":" + std::to_string(trial + 1) + ": " + error);
   const WorldSample sample = LatentWorld(
       config, space, trial, sim::TrialSeed(config.seed, static_cast<uint64_t>(trial)), *z);
