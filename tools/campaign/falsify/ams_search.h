@@ -1,6 +1,6 @@
 // Adaptive multilevel splitting over latent worlds (generalised for ties: Brehier, Gazeau,
-// Goudenege, Lelievre and Rousset 2016). N particles start from the nominal distribution. At each
-// level the K particles of highest objective are found and every particle at or above the K-th
+// Goudenege, Lelievre and Rousset 2016). N particles (30) start from the nominal distribution. At
+// each level the K particles of highest objective are found and every particle at or above the K-th
 // highest objective L is killed (ties die together); each killed particle restarts as a copy of
 // a surviving one chosen at random and takes `steps` preconditioned Crank-Nicolson steps,
 // z' = rho z + sqrt(1 - rho^2) xi, each one a trial, kept only when its objective is below L.

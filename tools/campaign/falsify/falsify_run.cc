@@ -221,6 +221,9 @@ std::vector<json> ReplayAll(const CampaignConfig& config, const FalsifySettings&
       },
       options.stop);
   CloseThreadConnections();
+  for (const json& line : lines) {
+    if (line.is_null()) return {};  // interrupted: compare.jsonl is written whole or not at all
+  }
   WriteFileAtomically(options.out_dir + "/compare.jsonl", Text(lines));
   return lines;
 }
@@ -329,6 +332,7 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
     if (iteration < static_cast<int>(recorded.size()) &&
         Matches(recorded[iteration], batch, space)) {
       done = std::move(recorded[iteration]);
+      for (const json& line : done) report.counterexamples += line.at("counterexample").get<bool>();
     } else {
       if (!truncated && iteration < static_cast<int>(recorded.size())) {
         // a kill within this iteration: its lines go, the whole iteration runs again
@@ -413,6 +417,10 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
   }
   if (!settings.compare.empty()) {
     input.compare = ReplayAll(config, settings, space, trials, options, knowledge, models);
+    if (options.stop && options.stop->load()) {  // SIGINT within the replays: no modes.json
+      result.interrupted = true;
+      return result;
+    }
   }
   const Clock::time_point t1 = Clock::now();
   result.modes = ModesJson(input);

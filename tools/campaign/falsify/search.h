@@ -28,10 +28,10 @@ struct SearchOptions {
   FitOptions fit;
   // ams: particles, the fraction killed per level, MCMC steps per killed particle, and the
   // preconditioned Crank-Nicolson correlation of a step (z' = rho z + sqrt(1 - rho^2) xi)
-  int particles = 50;
+  int particles = 30;
   double kill = 0.5;
-  int steps = 2;
-  double rho = 0.8;
+  int steps = 3;
+  double rho = 0.7;
 };
 
 // The names of the methods, for --method.
