@@ -8,6 +8,8 @@ import json
 import os
 import sys
 
+from falsify_runs import overhead
+
 PLANTED = "SLIDE-OUT@LIFT"
 
 
@@ -51,20 +53,6 @@ def main(out, computed):
         for seed, trials, hits, nplanted, p, lo, hi, trusted, nmodes, _ in runs:
             print(f"  {seed:4d} {trials:6d} {hits:6d} {nmodes:5d}  {p:.5f} [{lo:.5f}, {hi:.5f}] "
                   f"{'yes' if trusted else 'no'}")
-
-
-def overhead(out):
-    """The largest share of the search's own work (proposing, fitting, clustering,
-    estimating) in the trials' wall time, over every run (timing.json)."""
-    shares = []
-    for path in glob.glob(os.path.join(out, "*-*/timing.json")):
-        t = json.load(open(path))
-        shares.append((t["overhead"], t["search_s"], t["trials_s"], path))
-    if shares:
-        worst = max(shares)
-        print(f"\nsearch overhead: at most {100 * worst[0]:.3f}% of the trials' time "
-              f"({worst[1]:.3f} s of {worst[2]:.1f} s, {os.path.dirname(worst[3])}), "
-              f"over {len(shares)} runs")
 
 
 if __name__ == "__main__":

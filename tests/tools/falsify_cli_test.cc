@@ -168,6 +168,13 @@ TEST(FalsifyCli, BadInputIsRefusedWithWhatToDo) {
   r = RunMend("falsify --resume --out '" + out + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("falsify.jsonl:2: not a trial of the search"));
+  {
+    std::ofstream edited(out + "/falsify.jsonl", std::ios::trunc);
+    edited << text.substr(0, second) << "{\"trial\": \"1\", \"iteration\": 0}\n";
+  }
+  r = RunMend("falsify --resume --out '" + out + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("falsify.jsonl:2: not the search's line (trial 1 expected)"));
   r = RunMend("falsify --resume --out '" + dir + "/empty'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = RunMend("falsify --method cem --out '" + dir + "/m'");

@@ -10,7 +10,6 @@
 #include "tools/campaign/falsify/falsify_run.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/data_dir.h"
-#include "tools/campaign/io/json_lines.h"
 #include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/runner/indexed_runner.h"
 #include "tools/cli/campaign_setup.h"
@@ -84,14 +83,12 @@ int Replay(const GlobalOptions& global, const FalsifyOptions& options) {
   CheckCampaignPolicy(policy, config);
   const ShippedKnowledge shipped = LoadShippedKnowledge(data_dir);
   const recovery::OutcomeModels models = CampaignOutcomeModels(shipped, config);
-  const nlohmann::json record = campaign::ReplayFalsifyTrial(
+  const campaign::FalsifyReplay replay = campaign::ReplayFalsifyTrial(
       config, options.out, options.replay, policy, data_dir.string(), shipped.knowledge, &models);
+  const nlohmann::json& record = replay.record;
   std::cout << record.dump() << "\n";
   if (policy == settings.policy) {
-    const std::vector<nlohmann::json> lines =
-        campaign::ReadJsonLines(options.out + "/falsify.jsonl", true);
-    const nlohmann::json& line = lines.at(options.replay);
-    const bool same = line.contains("record") && line.at("record") == record;
+    const bool same = replay.recorded == record;
     std::cerr << "falsify: the replay " << (same ? "equals" : "DIFFERS FROM") << " trial "
               << options.replay << " of " << options.out << "/falsify.jsonl\n";
     if (!same) return kExitInternal;

@@ -115,7 +115,8 @@ std::vector<std::vector<json>> RecordedIterations(const std::string& path) {
   if (!fs::exists(path)) return iterations;
   int next = 0;
   for (json& line : ReadJsonLines(path, true)) {
-    if (!line.is_object() || line.value("trial", -1) != next || !line.contains("iteration") ||
+    if (!line.is_object() || !line.contains("trial") || !line["trial"].is_number_integer() ||
+        line["trial"].get<int>() != next || !line.contains("iteration") ||
         !line["iteration"].is_number_integer()) {
       throw UsageError(path + ":" + std::to_string(next + 1) + ": not the search's line (trial " +
                        std::to_string(next) + " expected)");
@@ -441,11 +442,12 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
   return result;
 }
 
-json ReplayFalsifyTrial(const CampaignConfig& config, const std::string& dir, int trial,
-                        const std::string& policy, const std::string& data_dir,
-                        const core::Knowledge& knowledge, const recovery::OutcomeModels* models,
-                        const std::vector<core::ExecutiveObserver*>& observers,
-                        const sim::StepHook& step_hook) {
+FalsifyReplay ReplayFalsifyTrial(const CampaignConfig& config, const std::string& dir, int trial,
+                                 const std::string& policy, const std::string& data_dir,
+                                 const core::Knowledge& knowledge,
+                                 const recovery::OutcomeModels* models,
+                                 const std::vector<core::ExecutiveObserver*>& observers,
+                                 const sim::StepHook& step_hook) {
   const std::string path = dir + "/falsify.jsonl";
   if (!fs::exists(path)) throw UsageError("--out " + dir + ": holds no falsify.jsonl");
   const std::vector<json> lines = ReadJsonLines(path, true);
@@ -463,9 +465,10 @@ json ReplayFalsifyTrial(const CampaignConfig& config, const std::string& dir, in
   if (!z) throw UsageError(path + ":" + std::to_string(trial + 1) + ": " + error);
   const WorldSample sample = LatentWorld(
       config, space, trial, sim::TrialSeed(config.seed, static_cast<uint64_t>(trial)), *z);
-  return RunCampaignTrial(config, sample, policy, data_dir, knowledge, models, observers, step_hook,
-                          dir + "/policies")
-      .record;
+  return {RunCampaignTrial(config, sample, policy, data_dir, knowledge, models, observers,
+                           step_hook, dir + "/policies")
+              .record,
+          line.value("record", json())};
 }
 
 }  // namespace mend::campaign

@@ -65,16 +65,20 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
                          const FalsifyRunOptions& options, const core::Knowledge& knowledge,
                          const recovery::OutcomeModels* models);
 
-// The record of trial `trial` of the search in `dir` (run on `config`, its config.toml)
-// replayed under `policy`: exactly the record falsify.jsonl holds for it when the policy is the
-// search's. `observers` and `step_hook` watch it. Throws UsageError for a trial the search does
-// not have.
-nlohmann::json ReplayFalsifyTrial(const CampaignConfig& config, const std::string& dir, int trial,
-                                  const std::string& policy, const std::string& data_dir,
-                                  const core::Knowledge& knowledge,
-                                  const recovery::OutcomeModels* models,
-                                  const std::vector<core::ExecutiveObserver*>& observers = {},
-                                  const sim::StepHook& step_hook = {});
+// Trial `trial` of the search in `dir` (run on `config`, its config.toml) replayed under
+// `policy`: `record` is exactly the record falsify.jsonl holds for it (`recorded`) when the
+// policy is the search's. `observers` and `step_hook` watch it. Throws UsageError for a trial
+// the search does not have.
+struct FalsifyReplay {
+  nlohmann::json record;    // the replay's
+  nlohmann::json recorded;  // falsify.jsonl's, under the search's policy
+};
+FalsifyReplay ReplayFalsifyTrial(const CampaignConfig& config, const std::string& dir, int trial,
+                                 const std::string& policy, const std::string& data_dir,
+                                 const core::Knowledge& knowledge,
+                                 const recovery::OutcomeModels* models,
+                                 const std::vector<core::ExecutiveObserver*>& observers = {},
+                                 const sim::StepHook& step_hook = {});
 
 // DIR/config.toml and DIR/falsify.json of a search directory; throws UsageError when missing.
 CampaignConfig FalsifyConfig(const std::string& dir);
