@@ -102,6 +102,8 @@ TEST_F(SmokeCampaign, WritesOneRecordPerTrialAndPolicyInOrder) {
 }
 
 TEST_F(SmokeCampaign, SummaryHasEveryPolicyAndPair) {
+  // the campaign's own words when it did not finish (a fresh root once gave no summary.json)
+  ASSERT_EQ(result_->exit_code, 0) << result_->output;
   const json summary = json::parse(Read(*dir_ / "summary.json"));
   EXPECT_EQ(summary["trials"], 30);
   EXPECT_EQ(summary["records"], 180);
