@@ -3,7 +3,8 @@
 # bench/campaigns/falsify-planted.toml, at a budget of BUDGET trials, for seeds 1..SEEDS; then
 # planted_summary.py: in how many seeds each method found the planted region, and how often its
 # interval covers the computed probability (planted_threshold.sh). Without pictures (the search
-# is what is measured). Each run takes about a minute on 2 cores.
+# is what is measured). Each run takes about a minute on 2 cores. SEEDS is a count N (seeds
+# 1..N) or a range A-B (seeds A..B: 11-20 are the held-out seeds, never looked at while tuning).
 #   bench/falsify/planted_bench.sh [MEND] [OUT] [SEEDS] [BUDGET] [COMPUTED_P]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -13,8 +14,15 @@ out=${2:-planted-bench}
 seeds=${3:-10}
 budget=${4:-600}
 computed=${5:-0.00244}
+if [[ $seeds =~ ^([0-9]+)-([0-9]+)$ ]]; then
+  first=${BASH_REMATCH[1]} last=${BASH_REMATCH[2]}
+elif [[ $seeds =~ ^[0-9]+$ ]]; then
+  first=1 last=$seeds
+else
+  echo "planted_bench.sh: SEEDS=$seeds is neither a count nor a range A-B" >&2; exit 2
+fi
 mkdir -p "$out"
-for seed in $(seq 1 "$seeds"); do
+for seed in $(seq "$first" "$last"); do
   for method in ce ams mc; do
     dir="$out/$method-$seed"
     [ -f "$dir/modes.json" ] && continue

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Tests for tools/slurm/ (campaign.sbatch, merge.sbatch, submit.sh) on a real Slurm cluster.
+# Tests for tools/slurm/ (campaign.sbatch, merge.sbatch, submit.sh; falsify.sh,
+# falsify-shard.sbatch) on a real Slurm cluster.
 #
 #   tests/slurm/slurm_campaign_test.sh MEND_BINARY SOURCE_DIR
 #
 # Starts munged, slurmctld and slurmd for a one-node cluster on localhost, every file of them
 # under a temporary directory; submits bench/campaigns/smoke.toml (20 trials) as a two-task
 # array plus its merge job with tools/slurm/submit.sh --wait; runs the same campaign unsharded;
-# and requires results.jsonl and summary.json to be byte-identical. Needs root and the Debian
+# and requires results.jsonl and summary.json to be byte-identical. Then a `mend falsify` search
+# (ce, 40 trials in 2 iterations) through tools/slurm/falsify.sh, each iteration a two-task
+# array, against the same search unsharded: falsify.jsonl, iterations.jsonl and modes.json
+# byte-identical. Needs root and the Debian
 # packages slurm-wlm and munge (tools/setup.sh installs them). Stops what it started by the pids
 # in their pid files and removes the temporary directory, whatever happens.
 set -euo pipefail
@@ -73,7 +77,8 @@ stop_daemon() {
 # show_logs: the daemons' and jobs' logs, for a failure
 show_logs() {
   local f
-  for f in "$slurm_dir"/log/*.log "$munge_dir"/munged.log "$tmp"/sharded/logs/*.out; do
+  for f in "$slurm_dir"/log/*.log "$munge_dir"/munged.log "$tmp"/sharded/logs/*.out \
+           "$tmp"/falsify-sharded/logs/*.out; do
     [ -f "$f" ] || continue
     echo "---- $f (last 30 lines)" >&2
     tail -n 30 "$f" >&2
@@ -242,3 +247,23 @@ for f in results.jsonl summary.json; do
 done
 note "PASS: results.jsonl and summary.json of $kShards merged shards are byte-identical to" \
      "the unsharded run"
+
+falsify=(--config "$config" --method ce --budget 40 --ce-samples 20 --seed 2 --no-pictures)
+note "a falsify search, each iteration a job array of $kShards tasks (falsify.sh)"
+MEND=$mend OUT=$tmp/falsify-sharded bounded "$src/tools/slurm/falsify.sh" --shards "$kShards" \
+  -- "${falsify[@]}" || fail "the Slurm falsify search did not succeed (falsify.sh exit status $?)"
+[ -n "$(ls "$tmp"/falsify-sharded/logs/falsify-1-*.out 2>/dev/null)" ] \
+  || fail "falsify.sh ran no array for iteration 1 (no $tmp/falsify-sharded/logs/falsify-1-*.out)"
+note "running the same search unsharded"
+bounded "$mend" falsify "${falsify[@]}" --jobs "$(nproc)" --out "$tmp/falsify-direct" \
+  || fail "the unsharded search failed (exit status $?)"
+for f in falsify.jsonl iterations.jsonl modes.json; do
+  [ -s "$tmp/falsify-direct/$f" ] || fail "the unsharded search wrote no $f"
+  # modes.json names its directory in the replay commands
+  if ! cmp <(sed "s|$tmp/falsify-direct|DIR|g" "$tmp/falsify-direct/$f") \
+           <(sed "s|$tmp/falsify-sharded|DIR|g" "$tmp/falsify-sharded/$f"); then
+    fail "$f: the search sharded by Slurm differs from the unsharded one"
+  fi
+done
+note "PASS: falsify.jsonl, iterations.jsonl and modes.json of the search sharded by Slurm are" \
+     "byte-identical to the unsharded search's"

@@ -64,6 +64,9 @@ mend_add_campaign_script_test(kill_resume_test 900)
 mend_add_campaign_script_test(jobs_determinism_test 1200)
 # `mend falsify` killed three times and interrupted once, resumed: an uninterrupted run's bytes
 mend_add_campaign_script_test(falsify_kill_resume_test 900)
+# `mend falsify` with each iteration run as shard tasks (ce and ams): an unsharded run's bytes;
+# an edited shard file and bad flags refused
+mend_add_campaign_script_test(falsify_shard_test 900)
 # `mend falsify` through the binary: its files, replays, --jobs, --compare and bad input. Heavy:
 # the searches (the bad-input case runs one small search)
 mend_add_test(tools_falsify_cli_test SOURCES falsify_cli_test.cc LIBS nlohmann_json::nlohmann_json

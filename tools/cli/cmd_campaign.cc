@@ -7,7 +7,6 @@
 #include <iostream>
 #include <memory>
 
-#include "core/number_text.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/data_dir.h"
 #include "tools/campaign/report/report.h"
@@ -48,20 +47,6 @@ struct CampaignOptions {
 // The flags that choose what to run, which --merge takes from its shards.
 constexpr const char* kRunFlags[] = {"--config", "--trials", "--seed",         "--policy",
                                      "--shard",  "--resume", "--outcome-model"};
-
-// "I/N" -> (I, N), 0 <= I < N.
-std::pair<int, int> ParseShard(const std::string& text) {
-  const size_t slash = text.find('/');
-  if (slash != std::string::npos) {
-    constexpr std::int64_t kMaxShards = 1 << 20;
-    const auto i = core::ToInteger(std::string_view(text).substr(0, slash), 0, kMaxShards);
-    const auto n = core::ToInteger(std::string_view(text).substr(slash + 1), 1, kMaxShards);
-    if (i.ok() && n.ok() && *i.value < *n.value) {
-      return {static_cast<int>(*i.value), static_cast<int>(*n.value)};
-    }
-  }
-  throw UsageError("--shard " + text + ": expected I/N with 0 <= I < N, e.g. 0/4");
-}
 
 void PrintEnd(const nlohmann::json& summary, const std::string& dir) {
   if (summary.contains("incomplete")) {

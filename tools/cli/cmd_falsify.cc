@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <tuple>
 
 #include "tools/campaign/falsify/falsify_run.h"
 #include "tools/campaign/io/atomic_file.h"
@@ -37,6 +39,8 @@ struct FalsifyOptions {
   bool resume = false;
   bool no_pictures = false;
   int replay = -1;
+  std::string shard;  // I/N: a shard task
+  int shards = 0;     // N: the coordinator of sharded iterations
 };
 
 // The options that decide a search's trials: --resume takes them from the directory.
@@ -96,15 +100,52 @@ int Replay(const GlobalOptions& global, const FalsifyOptions& options) {
   return record.at("success").get<bool>() ? kExitOk : kExitNotAchieved;
 }
 
+// What a shard task or a waiting coordinator did, on stdout; its exit code.
+int PrintShardResult(const campaign::FalsifyResult& result, const FalsifyOptions& options,
+                     int shards) {
+  if (!options.shard.empty()) {
+    if (result.shard_file.empty()) {
+      std::printf("the search in %s has all its %d trials: no shard to run\n", options.out.c_str(),
+                  result.trials);
+    } else {
+      std::printf("%s %s (%d trials)\n", result.shard_existed ? "already written:" : "wrote",
+                  result.shard_file.c_str(), result.shard_trials);
+    }
+    return kExitOk;
+  }
+  std::string missing;
+  for (int s : result.missing_shards) missing += " " + std::to_string(s);
+  std::printf(
+      "waiting: iteration %d (after trial %d) needs its shards%s of %d: run `mend falsify --out "
+      "%s --shard I/%d` for each, then this command again\n",
+      *result.waiting, result.trials, missing.c_str(), shards, options.out.c_str(), shards);
+  return kExitWaiting;
+}
+
 int Falsify(const GlobalOptions& global, const FalsifyOptions& options, const CLI::App& command) {
   if (options.replay >= 0) return Replay(global, options);
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   campaign::CampaignConfig config;
   campaign::FalsifySettings settings = options.settings;
-  if (options.resume) {
+  int shard = -1, shards = options.shards;
+  if (!options.shard.empty()) {
+    std::tie(shard, shards) = ParseShard(options.shard);
+    if (options.shards > 0) {
+      throw UsageError("--shard " + options.shard + " is a task of a sharded search; --shards " +
+                       std::to_string(options.shards) + " its coordinator: give one");
+    }
+    if (!settings.compare.empty()) {
+      throw UsageError(
+          "--compare with --shard: the coordinator (--shards N) replays the "
+          "counterexamples at the end");
+    }
+  }
+  if (options.resume || shard >= 0) {
+    const std::string why =
+        shard >= 0 ? "--shard runs a part of the search in " : "--resume continues the search in ";
     for (const std::string& name : kSearchOptions) {
       if (command.count(name) > 0) {
-        throw UsageError("--resume continues the search in " + options.out +
+        throw UsageError(why + options.out +
                          " with its own settings (falsify.json, config.toml): drop " + name);
       }
     }
@@ -137,6 +178,8 @@ int Falsify(const GlobalOptions& global, const FalsifyOptions& options, const CL
   run.data_dir = data_dir.string();
   run.jobs = campaign::ClampJobs(options.jobs, settings.search.budget);
   run.resume = options.resume;
+  run.shard = shard;
+  run.shards = shards;
   run.pictures = !options.no_pictures;
   run.stop = &g_interrupted;
   run.replay_command = "mend falsify --out " + options.out;
@@ -153,17 +196,27 @@ int Falsify(const GlobalOptions& global, const FalsifyOptions& options, const CL
   std::cerr << "falsify: " << config.path << ", " << settings.search.method << " under "
             << settings.policy << ", budget " << settings.search.budget << ", seed "
             << settings.search.seed << ", " << run.jobs << " worker thread(s)"
-            << (options.resume ? ", resuming" : "") << "\n";
+            << (options.resume ? ", resuming" : "")
+            << (shard >= 0
+                    ? ", shard " + options.shard
+                    : (shards > 0 ? ", coordinating " + std::to_string(shards) + " shards" : ""))
+            << "\n";
   std::signal(SIGINT, OnFalsifyInterrupt);
   const campaign::FalsifyResult result =
       campaign::RunFalsify(config, settings, run, shipped.knowledge, &models);
   std::signal(SIGINT, SIG_DFL);
   if (result.interrupted) {
-    std::cerr << "falsify: interrupted after " << result.trials
-              << " trials (whole iterations kept); continue with --resume --out " << options.out
-              << "\n";
+    if (shard >= 0) {
+      std::cerr << "falsify: interrupted: shard " << options.shard
+                << " wrote nothing; run it again\n";
+    } else {
+      std::cerr << "falsify: interrupted after " << result.trials
+                << " trials (whole iterations kept); continue with --resume --out " << options.out
+                << "\n";
+    }
     return kExitInterrupted;
   }
+  if (shard >= 0 || result.waiting) return PrintShardResult(result, options, shards);
   PrintEnd(result.modes, options.out);
   return kExitOk;
 }
@@ -192,8 +245,13 @@ void AddFalsifyCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
       "  mend falsify --method ams --compare retry --out f2\n"
       "  mend falsify --out f --replay 417         trial 417 again: its record, exactly\n"
       "  mend falsify --resume --out f             continue after a kill\n"
-      "Exit codes: 0 done, 2 bad input, 130 interrupted (SIGINT: the running iteration's trials "
-      "finish and are dropped; continue with --resume), 1 internal (a replay that differs).");
+      "Sharded (each iteration a job array; tools/slurm/falsify.sh runs this loop):\n"
+      "  mend falsify --method ce --out f --shards 4     the coordinator: exit 75, waiting\n"
+      "  mend falsify --out f --shard 0/4   (... 3/4)   the next iteration's trials k % 4 == I\n"
+      "  mend falsify --resume --out f --shards 4        joins them; again until exit 0\n"
+      "Exit codes: 0 done, 2 bad input, 75 waiting for shards (--shards), 130 interrupted "
+      "(SIGINT: the running iteration's trials finish and are dropped; continue with --resume), "
+      "1 internal (a replay that differs).");
   command->add_option("--config", options->flags.config,
                       "Campaign config whose distributions are the nominal worlds (default "
                       "bench/campaigns/standard.toml); its trials and policies are not used");
@@ -211,6 +269,16 @@ void AddFalsifyCommand(CLI::App* app, const GlobalOptions* global, int* exit_cod
   AddJobsOption(command, &options->jobs, "each with its own world and GL context");
   command->add_flag("--resume", options->resume,
                     "Continue the search in --out (its own settings) after a kill");
+  command->add_option("--shard", options->shard,
+                      "Run one shard I/N of the search in --out: the trials k % N == I of the "
+                      "first iteration falsify.jsonl lacks, into DIR/shards/ITER/I-of-N.jsonl "
+                      "(the directory's settings, as --resume; no lock: tasks run at once)");
+  command
+      ->add_option("--shards", options->shards,
+                   "Coordinate a search whose iterations run as N shards: join each "
+                   "iteration's shard files into falsify.jsonl; exit 75 at the first that "
+                   "lacks one, 0 at the end")
+      ->transform(IntegerIn(1, 1 << 20));
   command->add_flag("--include-constraints", options->settings.include_constraints,
                     "Count failures whose first failure is a constraint (only a person can "
                     "clear it: a rock too wide, too heavy, wedged) as counterexamples");

@@ -11,6 +11,7 @@ inline constexpr int kExitOk = 0;           // done; the task was achieved
 inline constexpr int kExitInternal = 1;     // a bug or an unexpected failure
 inline constexpr int kExitBadInput = 2;     // bad command line, file or model
 inline constexpr int kExitNotAchieved = 3;  // ran, but the task was not achieved / aborted
+inline constexpr int kExitWaiting = 75;     // not done: it waits for other work (EX_TEMPFAIL)
 
 struct GlobalOptions {
   std::string data_dir;  // --data-dir; empty: search (tools/campaign/io/data_dir.h)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/number_text.h"
+#include "tools/campaign/io/usage_error.h"
 #include "tools/campaign/runner/indexed_runner.h"
 
 namespace mend::tools {
@@ -82,6 +83,19 @@ CLI::Option* AddJobsOption(CLI::App* command, int* jobs, const std::string& what
                        "hardware threads (" + std::to_string(campaign::MaxJobs()) +
                        ") and at one per item; the start-up line prints the count used")
       ->transform(IntegerIn(1, std::numeric_limits<int>::max()));
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  if (slash != std::string::npos) {
+    constexpr std::int64_t kMaxShards = 1 << 20;
+    const auto i = core::ToInteger(std::string_view(text).substr(0, slash), 0, kMaxShards);
+    const auto n = core::ToInteger(std::string_view(text).substr(slash + 1), 1, kMaxShards);
+    if (i.ok() && n.ok() && *i.value < *n.value) {
+      return {static_cast<int>(*i.value), static_cast<int>(*n.value)};
+    }
+  }
+  throw campaign::UsageError("--shard " + text + ": expected I/N with 0 <= I < N, e.g. 0/4");
 }
 
 }  // namespace mend::tools

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <utility>
 
 namespace mend::tools {
 
@@ -33,6 +35,10 @@ CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::st
 // subcommand caps it with campaign::ClampJobs and prints the count it starts.
 CLI::Option* AddJobsOption(CLI::App* command, int* jobs, const std::string& what,
                            const std::string& default_is = "the hardware threads");
+
+// "I/N" -> (I, N) with 0 <= I < N, else throws campaign::UsageError "--shard TEXT: expected
+// I/N with 0 <= I < N, e.g. 0/4".
+std::pair<int, int> ParseShard(const std::string& text);
 
 }  // namespace mend::tools
 

@@ -17,41 +17,31 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-shards=${SHARDS:-}
-cpus=1
-max_running=
+script=submit.sh
+# shellcheck source=tools/slurm/options.sh
+source "$here/options.sh"
 wait=()
 extra=()
 
-die() { echo "submit.sh: error: $*" >&2; exit 2; }
-usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
-need() { [ -n "${!1:-}" ] || die "$1 is not set (e.g. $2); see --help"; }
-is_count() { [[ $1 =~ ^[1-9][0-9]*$ ]]; }
-
 while [ $# -gt 0 ]; do
   case "$1" in
-    --shards) [ $# -ge 2 ] || die "--shards needs a number"; shards=$2; shift 2 ;;
-    --cpus-per-task) [ $# -ge 2 ] || die "--cpus-per-task needs a number"; cpus=$2; shift 2 ;;
-    --max-running) [ $# -ge 2 ] || die "--max-running needs a number"; max_running=$2; shift 2 ;;
     --wait) wait=(--wait); shift ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage; exit 0 ;;
-    *) die "unknown option '$1' (see --help)" ;;
+    *)
+      array_option "$@" || die "unknown option '$1' (see --help)"
+      shift 2 ;;
   esac
 done
 
 need MEND MEND=build/tools/mend
 need CONFIG CONFIG=bench/campaigns/standard.toml
 need OUT OUT=runs/std
-[ -n "$shards" ] || die "the number of shards is not set: pass --shards N (or set SHARDS)"
-is_count "$shards" || die "--shards $shards is not a positive integer"
-is_count "$cpus" || die "--cpus-per-task $cpus is not a positive integer"
-[ -z "$max_running" ] || is_count "$max_running" || die "--max-running $max_running is not a positive integer"
+check_array_options
 command -v -- "$MEND" >/dev/null || die "MEND=$MEND is not an executable"
 [ -f "$CONFIG" ] || die "CONFIG=$CONFIG: no such file"
 command -v sbatch >/dev/null || die "sbatch not found: is this a Slurm submit host?"
 
-array=0-$((shards - 1))${max_running:+%$max_running}
 mkdir -p "$OUT/logs"
 export SHARDS=$shards
 

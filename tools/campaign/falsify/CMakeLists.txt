@@ -4,8 +4,10 @@ add_library(mend_campaign_falsify
   ams_search.cc
   ce_search.cc
   failure_modes.cc
+  falsify_lines.cc
   falsify_modes_json.cc
   falsify_run.cc
+  falsify_shards.cc
   gaussian_family.cc
   latent_world.cc
   normal_math.cc

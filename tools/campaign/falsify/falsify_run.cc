@@ -14,7 +14,9 @@
 #include "tools/campaign/config/canonical_toml.h"
 #include "tools/campaign/external/policy_connection.h"
 #include "tools/campaign/falsify/failure_modes.h"
+#include "tools/campaign/falsify/falsify_lines.h"
 #include "tools/campaign/falsify/falsify_modes_json.h"
+#include "tools/campaign/falsify/falsify_shards.h"
 #include "tools/campaign/falsify/trial_score.h"
 #include "tools/campaign/io/atomic_file.h"
 #include "tools/campaign/io/json_lines.h"
@@ -49,6 +51,14 @@ void AppendDurably(const std::string& path, const std::string& text) {
   if (!ok) throw UsageError(path + ": cannot write (disk full?)");
 }
 
+// Where external policies' stderr goes: DIR/policies, or a shard task's own folder in it
+// (tasks may run at once).
+std::string PolicyLogDir(const FalsifyRunOptions& options) {
+  if (options.shard < 0) return options.out_dir + "/policies";
+  return options.out_dir + "/policies/shard-" + std::to_string(options.shard) + "-of-" +
+         std::to_string(options.shards);
+}
+
 // One trial of the search run under `policy`: its falsify.jsonl line.
 json RunSearchTrial(const CampaignConfig& config, const LatentSpace& space,
                     const FalsifySettings& settings, const std::string& policy, int index,
@@ -58,7 +68,7 @@ json RunSearchTrial(const CampaignConfig& config, const LatentSpace& space,
   const uint64_t seed = sim::TrialSeed(config.seed, static_cast<uint64_t>(index));
   const WorldSample sample = LatentWorld(config, space, index, seed, z);
   CampaignTrial trial = RunCampaignTrial(config, sample, policy, options.data_dir, knowledge,
-                                         models, {}, {}, options.out_dir + "/policies");
+                                         models, {}, {}, PolicyLogDir(options));
   const TrialScore score = ScoreTrial(trial.record, trial.run ? &trial.run->result.score : nullptr,
                                       config.budget, knowledge.kb, settings.include_constraints);
   return {{"trial", index},
@@ -115,27 +125,17 @@ std::vector<std::vector<json>> RecordedIterations(const std::string& path) {
   if (!fs::exists(path)) return iterations;
   int next = 0;
   for (json& line : ReadJsonLines(path, true)) {
+    const std::string at = path + ":" + std::to_string(next + 1) + ": ";
     if (!line.is_object() || !line.contains("trial") || !line["trial"].is_number_integer() ||
-        line["trial"].get<int>() != next || !line.contains("iteration") ||
-        !line["iteration"].is_number_integer()) {
-      throw UsageError(path + ":" + std::to_string(next + 1) + ": not the search's line (trial " +
-                       std::to_string(next) + " expected)");
+        line["trial"].get<int>() != next) {
+      throw UsageError(at + "not the search's line (trial " + std::to_string(next) + " expected)");
     }
-    const bool shaped = line.contains("latent") && line["latent"].is_object() &&
-                        line.contains("objective") && line["objective"].is_number() &&
-                        line.contains("score") && line["score"].is_number() &&
-                        line.contains("counterexample") && line["counterexample"].is_boolean() &&
-                        line.contains("constraint") && line["constraint"].is_boolean() &&
-                        line.contains("record") && line["record"].is_object();
-    if (!shaped) {
-      throw UsageError(path + ":" + std::to_string(next + 1) +
-                       ": not a trial of the search (it needs latent, score, objective, "
-                       "counterexample, constraint and record)");
-    }
+    const std::string problem = SearchLineProblem(line);
+    if (!problem.empty()) throw UsageError(at + problem);
     const int iteration = line["iteration"].get<int>();
     if (iteration == static_cast<int>(iterations.size())) iterations.emplace_back();
     if (iteration != static_cast<int>(iterations.size()) - 1) {
-      throw UsageError(path + ":" + std::to_string(next + 1) + ": iteration out of order");
+      throw UsageError(at + "iteration out of order");
     }
     iterations.back().push_back(std::move(line));
     ++next;
@@ -148,17 +148,9 @@ bool Matches(const std::vector<json>& lines, const std::vector<Latent>& batch,
              const LatentSpace& space) {
   if (lines.size() != batch.size()) return false;
   for (size_t i = 0; i < lines.size(); ++i) {
-    std::string error;
-    const std::optional<Latent> z = LatentFromJson(space, lines[i].at("latent"), &error);
-    if (!z || *z != batch[i]) return false;
+    if (!SameWorld(lines[i], batch[i], space)) return false;
   }
   return true;
-}
-
-std::string Text(const std::vector<json>& lines) {
-  std::string text;
-  for (const json& line : lines) text += line.dump() + "\n";
-  return text;
 }
 
 // The representative trial of each mode replayed twice: as its replay command runs it, which
@@ -225,7 +217,7 @@ std::vector<json> ReplayAll(const CampaignConfig& config, const FalsifySettings&
   for (const json& line : lines) {
     if (line.is_null()) return {};  // interrupted: compare.jsonl is written whole or not at all
   }
-  WriteFileAtomically(options.out_dir + "/compare.jsonl", Text(lines));
+  WriteFileAtomically(options.out_dir + "/compare.jsonl", LinesText(lines));
   return lines;
 }
 
@@ -306,11 +298,15 @@ CampaignConfig FalsifyConfig(const std::string& dir) {
 FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& settings,
                          const FalsifyRunOptions& options, const core::Knowledge& knowledge,
                          const recovery::OutcomeModels* models) {
-  const std::unique_ptr<CampaignDirClaim> claim = ClaimCampaignDir(
-      "--out", options.out_dir, options.resume ? Claim::kExisting : Claim::kCreate);
-  PrepareDir(options.out_dir, config, settings, options.data_dir, options.resume);
-  claim->Keep();
-  if (!config.external_policies.empty()) fs::create_directories(options.out_dir + "/policies");
+  const bool shard_task = options.shard >= 0;
+  std::unique_ptr<CampaignDirClaim> claim;  // a shard task writes its own file only: no lock
+  if (!shard_task) {
+    claim = ClaimCampaignDir("--out", options.out_dir,
+                             options.resume ? Claim::kExisting : Claim::kCreate);
+  }
+  PrepareDir(options.out_dir, config, settings, options.data_dir, options.resume || shard_task);
+  if (claim) claim->Keep();
+  if (!config.external_policies.empty()) fs::create_directories(PolicyLogDir(options));
 
   const LatentSpace space = LatentSpace::Of(config);
   const std::unique_ptr<Search> search = MakeSearch(space, settings.search);
@@ -323,56 +319,97 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
   const Clock::time_point started = Clock::now();
   bool interrupted = false, truncated = false;
   std::mutex mutex;
+  FalsifyResult result;
   for (int iteration = 0; report.done < settings.search.budget; ++iteration) {
     Clock::time_point t0 = Clock::now();
     const std::vector<Latent> batch = search->Propose(settings.search.budget - report.done);
     const std::vector<std::optional<double>> weights = search->LastWeights();
     search_s += Seconds(t0);
     if (batch.empty()) break;
+    // the trials at `positions` of this iteration; a null line for each that did not run (SIGINT)
+    const auto run = [&](const std::vector<int>& positions) {
+      std::vector<json> out(positions.size());
+      int finished = 0;
+      const Clock::time_point begun = Clock::now();
+      RunIndexed(
+          static_cast<int>(positions.size()), ClampJobs(options.jobs, int(positions.size())),
+          [&](int k) {
+            const int i = positions[k];
+            json line = RunSearchTrial(config, space, settings, settings.policy, report.done + i,
+                                       iteration, batch[i], weights[i], options, knowledge, models);
+            std::lock_guard<std::mutex> lock(mutex);
+            FalsifyProgress now = report;
+            now.done += ++finished;
+            now.iteration = iteration;
+            report.counterexamples += line.at("counterexample").get<bool>();
+            now.counterexamples = report.counterexamples;
+            now.elapsed_s = Seconds(started);
+            out[k] = std::move(line);
+            if (options.progress) options.progress(now);
+          },
+          options.stop);
+      trials_s += Seconds(begun);
+      return out;
+    };
+    const auto whole = [](const std::vector<json>& out) {
+      return std::none_of(out.begin(), out.end(), [](const json& l) { return l.is_null(); });
+    };
     std::vector<json> done;
     if (iteration < static_cast<int>(recorded.size()) &&
         Matches(recorded[iteration], batch, space)) {
       done = std::move(recorded[iteration]);
       for (const json& line : done) report.counterexamples += line.at("counterexample").get<bool>();
     } else {
-      if (!truncated && iteration < static_cast<int>(recorded.size())) {
-        // a kill within this iteration: its lines go, the whole iteration runs again
-        if (iteration + 1 < static_cast<int>(recorded.size()) ||
-            recorded[iteration].size() >= batch.size()) {
-          throw UsageError("--resume: " + jsonl + " iteration " + std::to_string(iteration) +
-                           " is not the worlds this search proposes (another build?)");
+      const bool torn = iteration < static_cast<int>(recorded.size());
+      // a kill within this iteration's append: its lines go, the whole iteration runs again
+      if (torn && (iteration + 1 < static_cast<int>(recorded.size()) ||
+                   recorded[iteration].size() >= batch.size())) {
+        throw UsageError("--resume: " + jsonl + " iteration " + std::to_string(iteration) +
+                         " is not the worlds this search proposes (another build?)");
+      }
+      const int size = static_cast<int>(batch.size());
+      if (shard_task) {  // run this task's part of the iteration into its file, and stop
+        const ShardOfIteration shard{iteration, options.shard, options.shards, report.done, size};
+        result.shard_file = shard.Path(options.out_dir);
+        result.trials = report.done;
+        if (const auto found = ReadShardFile(options.out_dir, shard, batch, space)) {
+          result.shard_existed = true;
+          result.shard_trials = static_cast<int>(found->size());
+          return result;
         }
-        WriteFileAtomically(jsonl, Text(lines));
+        std::vector<json> out = run(shard.Positions());
+        CloseThreadConnections();
+        result.interrupted = !whole(out);
+        if (result.interrupted) return result;
+        WriteShardFile(options.out_dir, shard, out);
+        result.shard_trials = static_cast<int>(out.size());
+        return result;
+      }
+      std::vector<json> out;
+      if (options.shards > 0) {
+        std::optional<std::vector<json>> joined =
+            JoinShardFiles(options.out_dir, iteration, options.shards, report.done, batch, space,
+                           &result.missing_shards);
+        if (!joined) {
+          result.waiting = iteration;
+          break;
+        }
+        out = std::move(*joined);
+      } else {
+        std::vector<int> all(batch.size());
+        for (int i = 0; i < size; ++i) all[i] = i;
+        out = run(all);
+        if (!whole(out)) {
+          interrupted = true;  // the iteration's trials are dropped; --resume runs it again
+          break;
+        }
+      }
+      if (torn && !truncated) {
+        WriteFileAtomically(jsonl, LinesText(lines));
         truncated = true;
       }
-      std::vector<json> out(batch.size());
-      std::vector<char> finished(batch.size(), 0);
-      t0 = Clock::now();
-      RunIndexed(
-          static_cast<int>(batch.size()), ClampJobs(options.jobs, int(batch.size())),
-          [&](int i) {
-            json line = RunSearchTrial(config, space, settings, settings.policy, report.done + i,
-                                       iteration, batch[i], weights[i], options, knowledge, models);
-            std::lock_guard<std::mutex> lock(mutex);
-            finished[i] = 1;
-            FalsifyProgress now = report;
-            for (size_t k = 0; k < batch.size(); ++k) {
-              now.done += finished[k];
-            }
-            now.iteration = iteration;
-            report.counterexamples += line.at("counterexample").get<bool>();
-            now.counterexamples = report.counterexamples;
-            now.elapsed_s = Seconds(started);
-            out[i] = std::move(line);
-            if (options.progress) options.progress(now);
-          },
-          options.stop);
-      trials_s += Seconds(t0);
-      if (std::find(finished.begin(), finished.end(), 0) != finished.end()) {
-        interrupted = true;  // the iteration's trials are dropped; --resume runs it again
-        break;
-      }
-      AppendDurably(jsonl, Text(out));
+      AppendDurably(jsonl, LinesText(out));
+      if (options.shards > 0) RemoveShardFiles(options.out_dir, iteration, options.shards);
       done = std::move(out);
     }
     std::vector<Observed> observed;
@@ -390,12 +427,15 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
     progress.push_back(step);
     for (json& line : done) lines.push_back(std::move(line));
     report.done = static_cast<int>(lines.size());
-    WriteFileAtomically(options.out_dir + "/iterations.jsonl", Text(progress));
+    if (!shard_task) {
+      WriteFileAtomically(options.out_dir + "/iterations.jsonl", LinesText(progress));
+    }
   }
   CloseThreadConnections();
-  FalsifyResult result;
   result.trials = report.done;
   result.interrupted = interrupted || (options.stop && options.stop->load());
+  // a shard task with nothing left to run, or the coordinator waiting for its shards
+  if (shard_task || result.waiting) return result;
   if (result.interrupted) return result;
 
   // the end: modes, estimates, pictures, the comparison, modes.json and the report
@@ -431,9 +471,11 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
                       json{{"trials_s", trials_s},
                            {"search_s", search_s},
                            {"overhead", trials_s > 0 ? search_s / trials_s : 0.0},
+                           {"shards", options.shards},
                            {"note",
                             "this run's wall time only (a resumed run's earlier trials are not "
-                            "counted); search_s: proposing, fitting, weighting, clustering and "
+                            "counted, nor a sharded search's, which ran in its shard tasks); "
+                            "search_s: proposing, fitting, weighting, clustering and "
                             "estimating"}}
                               .dump(2) +
                           "\n");

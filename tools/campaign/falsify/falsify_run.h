@@ -11,7 +11,9 @@
 #include <atomic>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/knowledge_loader.h"
 #include "recovery/outcome_model.h"
@@ -50,15 +52,31 @@ struct FalsifyRunOptions {
   const std::atomic<bool>* stop = nullptr;               // set: no new trial starts (SIGINT)
   std::function<void(const FalsifyProgress&)> progress;  // after each trial, serialised
   std::string replay_command;  // how modes.json names a replay: "mend falsify --out DIR"
+  // Sharded iterations (falsify_shards.h): `shards` N > 0 and `shard` -1, the coordinator,
+  // which joins each iteration's N shard files and waits (returns) at the first that lacks one;
+  // `shard` I in 0..N-1, task I, which runs its part of the first iteration falsify.jsonl lacks
+  // into its shard file and returns (it needs the directory, takes no lock and writes nothing
+  // else).
+  int shards = 0;
+  int shard = -1;
 };
 
 struct FalsifyResult {
   bool interrupted = false;
-  int trials = 0;
-  nlohmann::json modes;  // modes.json (null when interrupted)
+  int trials = 0;        // in falsify.jsonl
+  nlohmann::json modes;  // modes.json (null unless the search ended)
+  // the coordinator: the iteration that waits for its shards, and which are missing
+  std::optional<int> waiting;
+  std::vector<int> missing_shards;
+  // a shard task: the file it wrote (or found already written: `shard_existed`), empty when
+  // the search needs no more trials; and the trials in it
+  std::string shard_file;
+  bool shard_existed = false;
+  int shard_trials = 0;
 };
 
-// Runs (or with options.resume continues) the search `settings` describes on `config`. Refuses,
+// Runs (or with options.resume continues) the search `settings` describes on `config` (or, with
+// options.shard, one shard of its next iteration). Refuses,
 // as UsageError before any simulation, a directory that is not the search's (another config
 // or settings, or one that is not mend's) and a falsify.jsonl the search does not reproduce.
 FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& settings,

@@ -1,0 +1,103 @@
+#include "tools/campaign/falsify/falsify_shards.h"
+
+#include <filesystem>
+
+#include "tools/campaign/falsify/falsify_lines.h"
+#include "tools/campaign/io/atomic_file.h"
+#include "tools/campaign/io/json_lines.h"
+#include "tools/campaign/io/usage_error.h"
+
+namespace mend::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string IterationDir(const std::string& dir, int iteration) {
+  return dir + "/shards/" + std::to_string(iteration);
+}
+
+}  // namespace
+
+std::vector<int> ShardOfIteration::Positions() const {
+  std::vector<int> positions;
+  for (int i = 0; i < size; ++i) {
+    if ((first_trial + i) % count == shard) positions.push_back(i);
+  }
+  return positions;
+}
+
+std::string ShardOfIteration::Path(const std::string& dir) const {
+  return IterationDir(dir, iteration) + "/" + std::to_string(shard) + "-of-" +
+         std::to_string(count) + ".jsonl";
+}
+
+std::optional<std::vector<json>> ReadShardFile(const std::string& dir,
+                                               const ShardOfIteration& shard,
+                                               const std::vector<Latent>& batch,
+                                               const LatentSpace& space) {
+  const std::string path = shard.Path(dir);
+  if (!fs::exists(path)) return std::nullopt;
+  std::vector<json> lines = ReadJsonLines(path, false);
+  const std::vector<int> positions = shard.Positions();
+  for (size_t k = 0; k < lines.size() || k < positions.size(); ++k) {
+    const std::string at = path + ":" + std::to_string(k + 1) + ": ";
+    if (k >= lines.size()) {
+      throw UsageError(path + ": holds " + std::to_string(lines.size()) + " trials, shard " +
+                       std::to_string(shard.shard) + "/" + std::to_string(shard.count) +
+                       " of iteration " + std::to_string(shard.iteration) + " has " +
+                       std::to_string(positions.size()));
+    }
+    if (k >= positions.size()) throw UsageError(at + "a trial more than the shard has");
+    const json& line = lines[k];
+    const std::string problem = SearchLineProblem(line);
+    if (!problem.empty()) throw UsageError(at + problem);
+    const int trial = shard.first_trial + positions[k];
+    if (line["trial"].get<int>() != trial || line["iteration"].get<int>() != shard.iteration) {
+      throw UsageError(at + "trial " + std::to_string(trial) + " of iteration " +
+                       std::to_string(shard.iteration) + " expected");
+    }
+    if (!SameWorld(line, batch[positions[k]], space)) {
+      throw UsageError(at + "not the world this search proposes for trial " +
+                       std::to_string(trial) + " (another build, or a file edited by hand?)");
+    }
+  }
+  return lines;
+}
+
+void WriteShardFile(const std::string& dir, const ShardOfIteration& shard,
+                    const std::vector<json>& lines) {
+  fs::create_directories(IterationDir(dir, shard.iteration));
+  WriteFileAtomically(shard.Path(dir), LinesText(lines));
+}
+
+std::optional<std::vector<json>> JoinShardFiles(const std::string& dir, int iteration, int count,
+                                                int first_trial, const std::vector<Latent>& batch,
+                                                const LatentSpace& space,
+                                                std::vector<int>* missing) {
+  missing->clear();
+  std::vector<json> joined(batch.size());
+  for (int s = 0; s < count; ++s) {
+    const ShardOfIteration shard{iteration, s, count, first_trial, static_cast<int>(batch.size())};
+    std::optional<std::vector<json>> lines = ReadShardFile(dir, shard, batch, space);
+    if (!lines) {
+      missing->push_back(s);
+      continue;
+    }
+    const std::vector<int> positions = shard.Positions();
+    for (size_t k = 0; k < positions.size(); ++k) joined[positions[k]] = std::move((*lines)[k]);
+  }
+  if (!missing->empty()) return std::nullopt;
+  return joined;
+}
+
+void RemoveShardFiles(const std::string& dir, int iteration, int count) {
+  std::error_code ec;
+  for (int s = 0; s < count; ++s) {
+    fs::remove(ShardOfIteration{iteration, s, count, 0, 0}.Path(dir), ec);
+  }
+  fs::remove(IterationDir(dir, iteration), ec);  // only when empty
+  fs::remove(dir + "/shards", ec);
+}
+
+}  // namespace mend::campaign
