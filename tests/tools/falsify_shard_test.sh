@@ -4,7 +4,8 @@
 # iteration, run out of order, with --jobs 1, 2 and 8, one task twice, until the coordinator exits
 # 0; falsify.jsonl, iterations.jsonl and modes.json must equal an unsharded run's, byte for byte.
 # Then the refusals: a shard file edited by hand (FILE:LINE), a search option with --shard, a shard
-# out of range, --shard with --shards; and a shard task interrupted (SIGINT) writes no file.
+# out of range, --shard with --shards; a shard task interrupted (SIGINT) writes no file; and an
+# unsharded --resume runs the iterations itself and removes the files tasks left.
 #
 #   falsify_shard_test.sh MEND CONFIG WORKDIR
 set -euo pipefail
@@ -120,4 +121,9 @@ case "$code" in
   *) cat "$work/int.log"; fail "an interrupted shard task exited $code" ;;
 esac
 echo "  exit $code, no half file"
+
+echo "the same search resumed unsharded"
+expect_exit 0 "$work/unsharded.log" "$mend" falsify --resume --no-pictures --out "$dir"
+[ ! -e "$dir/shards" ] || fail "an unsharded resume left the tasks' files: $(ls -R "$dir/shards")"
+echo "  ran the iterations itself and removed the shard files the tasks had left"
 echo PASS

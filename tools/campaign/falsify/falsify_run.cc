@@ -409,7 +409,7 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
         truncated = true;
       }
       AppendDurably(jsonl, LinesText(out));
-      if (options.shards > 0) RemoveShardFiles(options.out_dir, iteration, options.shards);
+      RemoveShardFiles(options.out_dir, iteration);  // a sharded one's, or any a task left
       done = std::move(out);
     }
     std::vector<Observed> observed;

@@ -1,6 +1,7 @@
 #include "tools/campaign/falsify/falsify_shards.h"
 
 #include <filesystem>
+#include <regex>
 
 #include "tools/campaign/falsify/falsify_lines.h"
 #include "tools/campaign/io/atomic_file.h"
@@ -91,12 +92,20 @@ std::optional<std::vector<json>> JoinShardFiles(const std::string& dir, int iter
   return joined;
 }
 
-void RemoveShardFiles(const std::string& dir, int iteration, int count) {
+void RemoveShardFiles(const std::string& dir, int iteration) {
+  const fs::path folder = IterationDir(dir, iteration);
   std::error_code ec;
-  for (int s = 0; s < count; ++s) {
-    fs::remove(ShardOfIteration{iteration, s, count, 0, 0}.Path(dir), ec);
+  if (!fs::is_directory(folder, ec)) return;
+  static const std::regex kShardFile(R"([0-9]+-of-[0-9]+\.jsonl(\.tmp-[0-9]+)?)");
+  std::vector<fs::path> ours;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.is_regular_file(ec) &&
+        std::regex_match(entry.path().filename().string(), kShardFile)) {
+      ours.push_back(entry.path());
+    }
   }
-  fs::remove(IterationDir(dir, iteration), ec);  // only when empty
+  for (const fs::path& path : ours) fs::remove(path, ec);
+  fs::remove(folder, ec);  // only when empty
   fs::remove(dir + "/shards", ec);
 }
 

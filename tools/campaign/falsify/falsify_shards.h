@@ -49,9 +49,10 @@ std::optional<std::vector<nlohmann::json>> JoinShardFiles(const std::string& dir
                                                           const LatentSpace& space,
                                                           std::vector<int>* missing);
 
-// Removes an iteration's N shard files (only those), then its folder and DIR/shards when that
-// left them empty.
-void RemoveShardFiles(const std::string& dir, int iteration, int count);
+// Removes an iteration's shard files, of any N (the files named I-of-N.jsonl, and the temporary
+// files a killed task left, I-of-N.jsonl.tmp-PID; nothing else), then its folder and DIR/shards
+// when that left them empty. Called once the iteration is in falsify.jsonl, sharded or not.
+void RemoveShardFiles(const std::string& dir, int iteration);
 
 }  // namespace mend::campaign
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -84,7 +85,14 @@ TEST_F(FalsifyShardsTest, JoinsInTrialOrderOnlyWhenEveryShardIsThere) {
   std::vector<json> expected;
   for (int p = 0; p < 5; ++p) expected.push_back(Line(space_, p));
   EXPECT_EQ(LinesText(*joined), LinesText(expected));
-  RemoveShardFiles(dir_, 2, 3);
+  std::ofstream(dir_ + "/shards/2/0-of-3.jsonl.tmp-123") << "{";  // a killed task's
+  std::ofstream(dir_ + "/shards/2/notes.txt") << "mine";          // the user's
+  RemoveShardFiles(dir_, 2);
+  EXPECT_FALSE(fs::exists(dir_ + "/shards/2/0-of-3.jsonl"));
+  EXPECT_FALSE(fs::exists(dir_ + "/shards/2/0-of-3.jsonl.tmp-123"));
+  EXPECT_TRUE(fs::exists(dir_ + "/shards/2/notes.txt"));
+  fs::remove(dir_ + "/shards/2/notes.txt");
+  RemoveShardFiles(dir_, 2);
   EXPECT_FALSE(fs::exists(dir_ + "/shards"));
 }
 
