@@ -105,7 +105,9 @@ expect_exit 2 "$work/range.log" "$mend" falsify --out "$dir" --shard 2/2
 grep -q "expected I/N with 0 <= I < N" "$work/range.log" || { cat "$work/range.log"; fail "--shard 2/2"; }
 expect_exit 2 "$work/both.log" "$mend" falsify --out "$dir" --shard 0/2 --shards 2
 grep -q "give one" "$work/both.log" || { cat "$work/both.log"; fail "--shard with --shards"; }
-echo "  an edited shard file, --budget, 2/2 and --shards with --shard: exit 2 with the reason"
+expect_exit 2 "$work/replay.log" "$mend" falsify --out "$dir" --shard 0/2 --replay 0
+grep -q "drop --shard and --shards" "$work/replay.log" || { cat "$work/replay.log"; fail "--replay with --shard"; }
+echo "  an edited shard file, --budget, 2/2, --shards and --replay with --shard: exit 2 with the reason"
 
 echo "an interrupted shard task"
 rm -f "$dir/shards/0/0-of-2.jsonl"

@@ -123,7 +123,12 @@ int PrintShardResult(const campaign::FalsifyResult& result, const FalsifyOptions
 }
 
 int Falsify(const GlobalOptions& global, const FalsifyOptions& options, const CLI::App& command) {
-  if (options.replay >= 0) return Replay(global, options);
+  if (options.replay >= 0) {
+    if (!options.shard.empty() || options.shards > 0) {
+      throw UsageError("--replay reruns one recorded trial: drop --shard and --shards");
+    }
+    return Replay(global, options);
+  }
   const auto data_dir = campaign::FindDataDir(global.data_dir);
   campaign::CampaignConfig config;
   campaign::FalsifySettings settings = options.settings;
