@@ -315,7 +315,7 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
   std::vector<json> lines, progress;
   FalsifyProgress report;
   report.budget = settings.search.budget;
-  double search_s = 0, trials_s = 0;
+  double search_s = 0, trials_s = 0, tasks_s = 0;  // tasks_s: sharded trials, in their tasks
   const Clock::time_point started = Clock::now();
   bool interrupted = false, truncated = false;
   std::mutex mutex;
@@ -381,7 +381,7 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
         CloseThreadConnections();
         result.interrupted = !whole(out);
         if (result.interrupted) return result;
-        WriteShardFile(options.out_dir, shard, out);
+        WriteShardFile(options.out_dir, shard, out, trials_s);
         result.shard_trials = static_cast<int>(out.size());
         return result;
       }
@@ -389,7 +389,7 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
       if (options.shards > 0) {
         std::optional<std::vector<json>> joined =
             JoinShardFiles(options.out_dir, iteration, options.shards, report.done, batch, space,
-                           &result.missing_shards);
+                           &result.missing_shards, &tasks_s);
         if (!joined) {
           result.waiting = iteration;
           break;
@@ -467,18 +467,19 @@ FalsifyResult RunFalsify(const CampaignConfig& config, const FalsifySettings& se
   result.modes = ModesJson(input);
   search_s += Seconds(t1);
   WriteFileAtomically(options.out_dir + "/modes.json", result.modes.dump(2) + "\n");
-  WriteFileAtomically(options.out_dir + "/timing.json",
-                      json{{"trials_s", trials_s},
-                           {"search_s", search_s},
-                           {"overhead", trials_s > 0 ? search_s / trials_s : 0.0},
-                           {"shards", options.shards},
-                           {"note",
-                            "this run's wall time only (a resumed run's earlier trials are not "
-                            "counted, nor a sharded search's, which ran in its shard tasks); "
-                            "search_s: proposing, fitting, weighting, clustering and "
-                            "estimating"}}
-                              .dump(2) +
-                          "\n");
+  WriteFileAtomically(
+      options.out_dir + "/timing.json",
+      json{{"trials_s", trials_s + tasks_s},
+           {"search_s", search_s},
+           {"overhead", trials_s + tasks_s > 0 ? search_s / (trials_s + tasks_s) : 0.0},
+           {"shards", options.shards},
+           {"note",
+            "this run's wall time only (a resumed run's earlier trials are not "
+            "counted); with shards, trials_s sums the wall time of the tasks "
+            "joined by this run, each running its part; search_s: proposing, "
+            "fitting, weighting, clustering and estimating"}}
+              .dump(2) +
+          "\n");
   std::string error;
   if (!WriteFalsifyReport(options.out_dir, &error)) throw UsageError(error);
   return result;

@@ -33,6 +33,11 @@ std::string ShardOfIteration::Path(const std::string& dir) const {
          std::to_string(count) + ".jsonl";
 }
 
+std::string ShardOfIteration::TimingPath(const std::string& dir) const {
+  const std::string path = Path(dir);
+  return path.substr(0, path.size() - std::string(".jsonl").size()) + ".timing.json";
+}
+
 std::optional<std::vector<json>> ReadShardFile(const std::string& dir,
                                                const ShardOfIteration& shard,
                                                const std::vector<Latent>& batch,
@@ -67,15 +72,16 @@ std::optional<std::vector<json>> ReadShardFile(const std::string& dir,
 }
 
 void WriteShardFile(const std::string& dir, const ShardOfIteration& shard,
-                    const std::vector<json>& lines) {
+                    const std::vector<json>& lines, double trials_s) {
   fs::create_directories(IterationDir(dir, shard.iteration));
+  WriteFileAtomically(shard.TimingPath(dir), json{{"trials_s", trials_s}}.dump() + "\n");
   WriteFileAtomically(shard.Path(dir), LinesText(lines));
 }
 
 std::optional<std::vector<json>> JoinShardFiles(const std::string& dir, int iteration, int count,
                                                 int first_trial, const std::vector<Latent>& batch,
-                                                const LatentSpace& space,
-                                                std::vector<int>* missing) {
+                                                const LatentSpace& space, std::vector<int>* missing,
+                                                double* tasks_s) {
   missing->clear();
   std::vector<json> joined(batch.size());
   for (int s = 0; s < count; ++s) {
@@ -89,6 +95,18 @@ std::optional<std::vector<json>> JoinShardFiles(const std::string& dir, int iter
     for (size_t k = 0; k < positions.size(); ++k) joined[positions[k]] = std::move((*lines)[k]);
   }
   if (!missing->empty()) return std::nullopt;
+  for (int s = 0; s < count; ++s) {
+    const ShardOfIteration shard{iteration, s, count, first_trial, static_cast<int>(batch.size())};
+    try {
+      const std::vector<json> timing = ReadJsonLines(shard.TimingPath(dir), false);
+      if (timing.size() == 1 && timing[0].is_object() && timing[0].contains("trials_s") &&
+          timing[0]["trials_s"].is_number()) {
+        *tasks_s += timing[0]["trials_s"].get<double>();
+      }
+    } catch (const UsageError&) {
+      // timing is not a result: a missing or unreadable file adds nothing
+    }
+  }
   return joined;
 }
 
@@ -96,7 +114,7 @@ void RemoveShardFiles(const std::string& dir, int iteration) {
   const fs::path folder = IterationDir(dir, iteration);
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return;
-  static const std::regex kShardFile(R"([0-9]+-of-[0-9]+\.jsonl(\.tmp-[0-9]+)?)");
+  static const std::regex kShardFile(R"([0-9]+-of-[0-9]+\.(jsonl|timing\.json)(\.tmp-[0-9]+)?)");
   std::vector<fs::path> ours;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
     if (entry.is_regular_file(ec) &&

@@ -25,8 +25,9 @@ struct ShardOfIteration {
 
   // The positions (0..size-1) of the shard's trials in the iteration.
   std::vector<int> Positions() const;
-  // DIR/shards/ITER/I-of-N.jsonl.
+  // DIR/shards/ITER/I-of-N.jsonl, and its timing DIR/shards/ITER/I-of-N.timing.json.
   std::string Path(const std::string& dir) const;
+  std::string TimingPath(const std::string& dir) const;
 };
 
 // The shard's file, checked: nullopt when it is not there; its lines when each is the
@@ -37,21 +38,26 @@ std::optional<std::vector<nlohmann::json>> ReadShardFile(const std::string& dir,
                                                          const std::vector<Latent>& batch,
                                                          const LatentSpace& space);
 
-// Writes the shard's lines (in the order of Positions()), atomically.
+// Writes the shard's lines (in the order of Positions()), atomically, after its timing
+// (DIR/shards/ITER/I-of-N.timing.json: `trials_s`, the task's wall time running them).
 void WriteShardFile(const std::string& dir, const ShardOfIteration& shard,
-                    const std::vector<nlohmann::json>& lines);
+                    const std::vector<nlohmann::json>& lines, double trials_s);
 
 // All N shard files of an iteration joined in trial order; nullopt, with the shards that are not
 // there in `missing`, until every one is. Throws UsageError for a file that is not its shard's.
+// Adds the tasks' trials_s to `*tasks_s` (a timing file that is missing or unreadable adds 0:
+// timing is not a result).
 std::optional<std::vector<nlohmann::json>> JoinShardFiles(const std::string& dir, int iteration,
                                                           int count, int first_trial,
                                                           const std::vector<Latent>& batch,
                                                           const LatentSpace& space,
-                                                          std::vector<int>* missing);
+                                                          std::vector<int>* missing,
+                                                          double* tasks_s);
 
-// Removes an iteration's shard files, of any N (the files named I-of-N.jsonl, and the temporary
-// files a killed task left, I-of-N.jsonl.tmp-PID; nothing else), then its folder and DIR/shards
-// when that left them empty. Called once the iteration is in falsify.jsonl, sharded or not.
+// Removes an iteration's shard files, of any N (the files named I-of-N.jsonl and
+// I-of-N.timing.json, and the temporary files a killed task left, NAME.tmp-PID; nothing else), then
+// its folder and DIR/shards when that left them empty. Called once the iteration is in
+// falsify.jsonl, sharded or not.
 void RemoveShardFiles(const std::string& dir, int iteration);
 
 }  // namespace mend::campaign

@@ -1,6 +1,6 @@
 // Tests for tools/campaign/falsify/falsify_shards.h: which trials a shard runs, its file read
-// back and checked (FILE:LINE for a line that is not its shard's), and an iteration joined in
-// trial order only when every shard's file is there.
+// back and checked (FILE:LINE for a line that is not its shard's), an iteration joined in trial
+// order (its tasks' time summed) only when every shard's file is there, and what removal takes.
 #include "tools/campaign/falsify/falsify_shards.h"
 
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ class FalsifyShardsTest : public ::testing::Test {
     const ShardOfIteration s{2, shard, count, kFirst, 5};
     std::vector<json> lines;
     for (int p : s.Positions()) lines.push_back(Line(space_, p));
-    WriteShardFile(dir_, s, lines);
+    WriteShardFile(dir_, s, lines, 1.5);
   }
   std::string dir_;
   LatentSpace space_ = Space();
@@ -74,14 +74,17 @@ TEST_F(FalsifyShardsTest, AShardRunsTheTrialsOfItsResidue) {
 
 TEST_F(FalsifyShardsTest, JoinsInTrialOrderOnlyWhenEveryShardIsThere) {
   std::vector<int> missing;
+  double tasks_s = 0;
   Write(0, 3);
   Write(2, 3);
-  EXPECT_FALSE(JoinShardFiles(dir_, 2, 3, kFirst, kBatch, space_, &missing));
+  EXPECT_FALSE(JoinShardFiles(dir_, 2, 3, kFirst, kBatch, space_, &missing, &tasks_s));
   EXPECT_EQ(missing, (std::vector<int>{1}));
+  EXPECT_EQ(tasks_s, 0);  // counted once, when the iteration is joined
   Write(1, 3);
-  const auto joined = JoinShardFiles(dir_, 2, 3, kFirst, kBatch, space_, &missing);
+  const auto joined = JoinShardFiles(dir_, 2, 3, kFirst, kBatch, space_, &missing, &tasks_s);
   ASSERT_TRUE(joined);
   EXPECT_TRUE(missing.empty());
+  EXPECT_DOUBLE_EQ(tasks_s, 4.5);  // each task's trials_s
   std::vector<json> expected;
   for (int p = 0; p < 5; ++p) expected.push_back(Line(space_, p));
   EXPECT_EQ(LinesText(*joined), LinesText(expected));
@@ -102,7 +105,7 @@ std::string Refusal(const std::string& dir, const LatentSpace& space,
   const ShardOfIteration s{2, 1, 3, kFirst, 5};
   std::vector<json> lines = {Line(space, 0), Line(space, 3)};
   edit(&lines);
-  WriteShardFile(dir, s, lines);
+  WriteShardFile(dir, s, lines, 0);
   try {
     ReadShardFile(dir, s, kBatch, space);
   } catch (const UsageError& e) {
