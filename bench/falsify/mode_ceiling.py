@@ -1,7 +1,7 @@
 """How many failure modes there are to find: a long plain-MC search (BIG, e.g. 6000 trials of
 the standard config) read as a ceiling for the searches at a smaller budget. Prints the
-distinct signatures (first failure's action, trigger, true causes, true outcome, as
-failure_modes.cc's FailureSignature) among BIG's counterexamples after every STEP trials, its
+distinct signatures (first failure's action, trigger, true causes, true outcome:
+falsify_runs.record_signature) among BIG's counterexamples after every STEP trials, its
 modes, and for each other search directory its modes, its signatures and how many of those BIG
 never saw.
 
@@ -11,25 +11,12 @@ import json
 import os
 import sys
 
-
-def signature(record):
-    failures = record["failures"]
-    if not failures:
-        status = "false_success" if record["false_success"] else record["status"]
-        return json.dumps(["-", status, [], "-"])
-    f = failures[0]
-
-    def text(key):
-        return f[key] if isinstance(f.get(key), str) else "-"
-    return json.dumps([text("action"), text("trigger"), f.get("true_causes", []),
-                       text("true_outcome")])
+from falsify_runs import record_signature, signature_key
 
 
 def mode_signatures(run):
     modes = json.load(open(os.path.join(run, "modes.json")))["modes"]
-    return len(modes), {json.dumps([m["signature"]["action"], m["signature"]["trigger"],
-                                    m["signature"]["true_causes"],
-                                    m["signature"]["true_outcome"]]) for m in modes}
+    return len(modes), {signature_key(m["signature"]) for m in modes}
 
 
 def main(big, step, runs):
@@ -39,7 +26,7 @@ def main(big, step, runs):
             trial = json.loads(line)
             if trial["counterexample"]:
                 counterexamples += 1
-                seen.add(signature(trial["record"]))
+                seen.add(signature_key(record_signature(trial["record"])))
             if i % step == 0:
                 curve.append((i, counterexamples, len(seen)))
     nmodes, big_signatures = mode_signatures(big)

@@ -7,7 +7,7 @@ import json
 import os
 import sys
 
-from falsify_runs import overhead
+from falsify_runs import overhead, signature_key
 
 
 def main(out):
@@ -16,7 +16,7 @@ def main(out):
         method, seed = os.path.basename(os.path.dirname(path)).rsplit("-", 1)
         m = json.load(open(path))
         modes = m["modes"]
-        signatures = {json.dumps(x["signature"], sort_keys=True) for x in modes}
+        signatures = {signature_key(x["signature"]) for x in modes}
         rated = [x for x in modes if x["probability"]["p"] > 0]
         rarest = min(rated, key=lambda x: x["probability"]["p"]) if rated else None
         rows[method].append((int(seed), m, len(modes), len(signatures), rarest))

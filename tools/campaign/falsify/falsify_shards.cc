@@ -84,6 +84,7 @@ std::optional<std::vector<json>> JoinShardFiles(const std::string& dir, int iter
                                                 double* tasks_s) {
   missing->clear();
   std::vector<json> joined(batch.size());
+  double seconds = 0;  // the tasks' trials_s, added only once the iteration is whole
   for (int s = 0; s < count; ++s) {
     const ShardOfIteration shard{iteration, s, count, first_trial, static_cast<int>(batch.size())};
     std::optional<std::vector<json>> lines = ReadShardFile(dir, shard, batch, space);
@@ -93,20 +94,18 @@ std::optional<std::vector<json>> JoinShardFiles(const std::string& dir, int iter
     }
     const std::vector<int> positions = shard.Positions();
     for (size_t k = 0; k < positions.size(); ++k) joined[positions[k]] = std::move((*lines)[k]);
-  }
-  if (!missing->empty()) return std::nullopt;
-  for (int s = 0; s < count; ++s) {
-    const ShardOfIteration shard{iteration, s, count, first_trial, static_cast<int>(batch.size())};
     try {
       const std::vector<json> timing = ReadJsonLines(shard.TimingPath(dir), false);
       if (timing.size() == 1 && timing[0].is_object() && timing[0].contains("trials_s") &&
           timing[0]["trials_s"].is_number()) {
-        *tasks_s += timing[0]["trials_s"].get<double>();
+        seconds += timing[0]["trials_s"].get<double>();
       }
     } catch (const UsageError&) {
       // timing is not a result: a missing or unreadable file adds nothing
     }
   }
+  if (!missing->empty()) return std::nullopt;
+  *tasks_s += seconds;
   return joined;
 }
 
